@@ -1,0 +1,31 @@
+# The two commands a new user needs:
+#   make demo   - install into .venv and run the main job on the built-in default world
+#   make test   - install into .venv and run every test (cargo + pytest)
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+
+.PHONY: install demo test test-rust test-python bench
+
+$(VENV)/.ready:
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip "maturin>=1.7,<2"
+	touch $@
+
+install: $(VENV)/.ready
+	$(VENV)/bin/maturin develop --release -q --extras test
+
+demo: install
+	$(VENV)/bin/utak demo
+
+test-rust:
+	cargo test --workspace -q
+
+test-python: install
+	$(PY) -m pytest -q
+	$(PY) -m mypy.stubtest utak._core --allowlist tests/stubtest_allowlist.txt
+
+test: test-rust test-python
+
+bench: install
+	$(PY) benchmarks/bench_tabletop.py

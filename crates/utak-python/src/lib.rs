@@ -1,0 +1,19 @@
+//! The compiled module `utak._core`: thin PyO3 bindings over the core crates.
+//!
+//! One file per topic, each with a `register` function; nothing here computes anything.
+use pyo3::prelude::*;
+
+mod senses;
+mod shape;
+mod skeleton;
+mod tabletop;
+
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    tabletop::register(m)?;
+    senses::register(m)?;
+    skeleton::register(m)?;
+    shape::register(m)?;
+    Ok(())
+}

@@ -1,0 +1,389 @@
+//! The five motor outputs of UTAK (III.2.2, A.1): slide, hold, letgo, pushto, turn.
+//!
+//! Every action answers with its achieved amount beside the intended one and a response
+//! (`OK`, `HIT!`, `NIL`); a refused action changes nothing.
+
+use crate::digital::digitize;
+use crate::geom::{direction, P2};
+use crate::sweep::Ignore;
+use crate::tabletop::{Action, ActionResult, Mode, Response, Tabletop, EMPTY, VERGE};
+
+/// An argument an action cannot take (NaN or infinite amounts).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ActionError {
+    /// The action (`"slide"`, `"pushto"`, `"turn"`, `"hold"`).
+    pub action: &'static str,
+    /// The argument at fault.
+    pub argument: &'static str,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl std::fmt::Display for ActionError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: argument {}: {}", self.action, self.argument, self.message)
+    }
+}
+impl std::error::Error for ActionError {}
+
+fn finite(action: &'static str, argument: &'static str, v: f64) -> Result<(), ActionError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(ActionError { action, argument, message: format!("{v} is not a finite number") })
+    }
+}
+
+/// Which object `hold` should grasp when several are adjacent.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Grasp {
+    /// The first candidate in the order N NE E SE S SW W NW.
+    Any,
+    /// The candidate in (or, with `strict_grasp`, nearest to) this direction.
+    Direction(f64),
+    /// The first candidate of this colour.
+    Colour(u8),
+}
+
+/// Offsets of the 8 adjacent squares in the order N NE E SE S SW W NW.
+pub const NEIGHBOURS: [(i64, i64); 8] = [(0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -1), (-1, 0), (-1, 1)];
+
+/// The halted amount: `d` if the contact is beyond it, else the contact minus the back-off.
+fn halted(d: f64, contact: Option<f64>, back: f64) -> (f64, Response) {
+    match contact {
+        Some(t) if t <= d => ((t - back).max(0.0), Response::Hit),
+        _ => (d, Response::Ok),
+    }
+}
+
+impl Tabletop {
+    /// `slide(d, dir)`: free Utak moves `d` along compass direction `dir` (radians clockwise
+    /// from north; negative `d` moves backwards) and halts `epsilon` before the first contact.
+    ///
+    /// ```
+    /// use utak_tabletop::{world::WorldSpec, geom::P2, Config, Tabletop, Response};
+    /// let mut t = Tabletop::new(&WorldSpec::room(10, 10, P2::new(2.5, 2.5)), Config::default()).unwrap();
+    /// let r = t.slide(20.0, 0.0).unwrap();       // north, into the verge at y = 9
+    /// assert_eq!(r.response, Response::Hit);
+    /// assert!((r.achieved - (9.0 - 2.5 - 0.01)).abs() < 1e-9);
+    /// ```
+    pub fn slide(&mut self, d: f64, dir: f64) -> Result<ActionResult, ActionError> {
+        finite("slide", "distance", d)?;
+        finite("slide", "direction", dir)?;
+        if self.holding.is_some() {
+            return Ok(ActionResult::nil(Action::Slide, d, dir));
+        }
+        let u = direction(dir) * d.signum();
+        let dist = d.abs();
+        let contact = self.point_contact(self.utak, u, dist, EMPTY);
+        let (a, response) = halted(dist, contact, self.cfg.epsilon);
+        self.utak = self.utak + u * a;
+        Ok(ActionResult { action: Action::Slide, intended: d, achieved: a.copysign(d), direction: dir, response, object: None })
+    }
+
+    fn point_contact(&self, p: P2, u: P2, d: f64, held: u16) -> Option<f64> {
+        match self.cfg.mode {
+            Mode::Digital | Mode::Thesis1979 => {
+                self.point_contact_digital(p, u, d, Ignore { code: held, own: crate::digital::square_of(p) })
+            }
+            Mode::Exact => self.point_contact_exact(p, u, d, self.holding),
+            Mode::Focus => self.focus_contact(p, u, d, self.holding),
+        }
+    }
+
+    /// Candidate objects for a grasp, in order, with the bearing of their square.
+    fn grasp_candidates(&self) -> Vec<(usize, f64)> {
+        let (ui, uj) = self.utak_square();
+        let movable = |i: i64, j: i64| self.object_at(i, j).filter(|&k| self.bodies[k].movable);
+        let mut out = Vec::new();
+        if !self.cfg.strict_grasp {
+            for (n, &(di, dj)) in NEIGHBOURS.iter().enumerate() {
+                if let Some(k) = movable(ui + di, uj + dj) {
+                    out.push((k, n as f64 * std::f64::consts::FRAC_PI_4));
+                }
+            }
+            return out;
+        }
+        // Figure III.13: the 20 nearest squares empty, the object in the ring of 24 next.
+        let mut ring = Vec::new();
+        for dj in -3i64..=3 {
+            for di in -3i64..=3 {
+                let r2 = di * di + dj * dj;
+                if [1, 2, 4, 5].contains(&r2) && self.code(ui + di, uj + dj) != EMPTY {
+                    return vec![];
+                }
+                if [8, 9, 10, 13].contains(&r2) {
+                    if let Some(k) = movable(ui + di, uj + dj) {
+                        let bearing = (di as f64).atan2(dj as f64).rem_euclid(std::f64::consts::TAU);
+                        ring.push((bearing, r2, k));
+                    }
+                }
+            }
+        }
+        ring.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        ring.into_iter().map(|(b, _, k)| (k, b)).collect()
+    }
+
+    /// `hold()`: grasp an adjacent movable object (one of Utak's 8 neighbouring squares, or
+    /// with `strict_grasp` the rule of figure III.13). From then Utak and the object are one
+    /// rigid sum object.
+    pub fn hold(&mut self, which: Grasp) -> Result<ActionResult, ActionError> {
+        if let Grasp::Direction(d) = which {
+            finite("hold", "direction", d)?;
+        }
+        let mut r = ActionResult::nil(Action::Hold, 0.0, 0.0);
+        if self.holding.is_some() {
+            return Ok(r);
+        }
+        let cands = self.grasp_candidates();
+        let pick = match which {
+            Grasp::Any => cands.first().copied(),
+            Grasp::Colour(c) => cands.iter().find(|(k, _)| self.bodies[*k].colour == c).copied(),
+            Grasp::Direction(d) => {
+                let gap = |b: f64| {
+                    let x = (b - d).rem_euclid(std::f64::consts::TAU);
+                    x.min(std::f64::consts::TAU - x)
+                };
+                let best = cands.iter().copied().min_by(|a, b| gap(a.1).total_cmp(&gap(b.1)));
+                best.filter(|c| self.cfg.strict_grasp || gap(c.1) < 1e-9)
+            }
+        };
+        if let Some((k, bearing)) = pick {
+            self.holding = Some(k);
+            r.response = Response::Ok;
+            r.object = Some(k);
+            r.direction = bearing;
+        }
+        Ok(r)
+    }
+
+    /// `letgo()`: release the held object. Utak's own square never obstructs his slides, which
+    /// is the OVERLAY procedure of III.1.2.1: he can slide out of an object's square.
+    pub fn letgo(&mut self) -> ActionResult {
+        let mut r = ActionResult::nil(Action::Letgo, 0.0, 0.0);
+        if let Some(k) = self.holding.take() {
+            r.response = Response::Ok;
+            r.object = Some(k);
+        }
+        r
+    }
+
+    /// `pushto(d, dir)`: translate the sum object (Utak and the held object). Halts `epsilon`
+    /// before the earlier of the object's contact (its closed polygon meeting the open
+    /// interior of an occupied square) and Utak's own.
+    pub fn pushto(&mut self, d: f64, dir: f64) -> Result<ActionResult, ActionError> {
+        finite("pushto", "distance", d)?;
+        finite("pushto", "direction", dir)?;
+        let Some(k) = self.holding else {
+            return Ok(ActionResult::nil(Action::Pushto, d, dir));
+        };
+        let u = direction(dir) * d.signum();
+        let dist = d.abs();
+        let code = k as u16 + 2;
+        let (obj, pt) = match self.cfg.mode {
+            Mode::Digital | Mode::Thesis1979 => {
+                let ign = Ignore { code, own: self.utak_square() };
+                (self.body_translate_digital(k, u, dist, ign), self.point_contact(self.utak, u, dist, code))
+            }
+            Mode::Exact | Mode::Focus => {
+                (self.body_translate_exact(k, u, dist), self.point_contact_exact(self.utak, u, dist, Some(k)))
+            }
+        };
+        let contact = match (obj, pt) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
+        let (a, response) = halted(dist, contact, self.cfg.epsilon);
+        if a > 0.0 {
+            let v = u * a;
+            self.utak = self.utak + v;
+            self.bodies[k].translate(v);
+            self.redraw(k);
+        }
+        Ok(ActionResult { action: Action::Pushto, intended: d, achieved: a.copysign(d), direction: dir, response, object: Some(k) })
+    }
+
+    /// `turn(phi)`: rotate the sum object about Utak's position by `phi` radians (positive =
+    /// clockwise); Utak's heading turns with it. Halts so that no point moves back more than
+    /// `epsilon` from the contact.
+    pub fn turn(&mut self, phi: f64) -> Result<ActionResult, ActionError> {
+        finite("turn", "angle", phi)?;
+        let Some(k) = self.holding else {
+            return Ok(ActionResult::nil(Action::Turn, phi, 0.0));
+        };
+        let pivot = self.utak;
+        let cw = phi >= 0.0;
+        let amount = phi.abs();
+        let (a, response) = if self.cfg.mode == Mode::Thesis1979 {
+            self.thesis1979_turn(k, pivot, amount, cw)
+        } else {
+            let contact = if self.cfg.mode.is_cartesian() {
+                self.body_rotate_exact(k, pivot, amount, cw)
+            } else {
+                let ign = Ignore { code: k as u16 + 2, own: self.utak_square() };
+                self.body_rotate_digital(k, pivot, amount, cw, ign)
+            };
+            let r_max = self.bodies[k].current().iter().map(|&v| (v - pivot).norm()).fold(0.0, f64::max);
+            halted(amount, contact.filter(|&c| c <= amount), self.cfg.epsilon / r_max.max(1e-12))
+        };
+        if a > 0.0 {
+            let signed = if cw { a } else { -a };
+            self.bodies[k].turn_about(pivot, signed);
+            self.heading = (self.heading + signed).rem_euclid(std::f64::consts::TAU);
+            self.redraw(k);
+        }
+        Ok(ActionResult {
+            action: Action::Turn,
+            intended: phi,
+            achieved: if cw { a } else { -a },
+            direction: self.heading,
+            response,
+            object: Some(k),
+        })
+    }
+
+    /// The turn the thesis implemented (III.1.1, "the second method"): test positions every
+    /// 10 degrees for obstructing squares, then bisect the last step to within 2 degrees.
+    fn thesis1979_turn(&self, k: usize, pivot: P2, phi: f64, cw: bool) -> (f64, Response) {
+        let step = 10f64.to_radians();
+        let tol = 2f64.to_radians();
+        let code = k as u16 + 2;
+        let collides = |a: f64| {
+            let poly = self.bodies[k].turned_polygon(pivot, if cw { a } else { -a });
+            let mut hit = false;
+            digitize(&[&poly[..]], self.w, self.h, |i, j| {
+                let c = self.owner[j * self.w + i];
+                hit |= c != EMPTY && c != code;
+            });
+            // Squares off the TABLE are verge.
+            hit || poly.iter().any(|p| p.x < 0.0 || p.y < 0.0 || p.x > self.w as f64 || p.y > self.h as f64)
+        };
+        let mut good = 0.0;
+        while good < phi {
+            let next = (good + step).min(phi);
+            if collides(next) {
+                let mut bad = next;
+                while bad - good > tol {
+                    let mid = 0.5 * (good + bad);
+                    if collides(mid) {
+                        bad = mid;
+                    } else {
+                        good = mid;
+                    }
+                }
+                return (good, Response::Hit);
+            }
+            good = next;
+        }
+        (phi, Response::Ok)
+    }
+
+    /// The focus method (cure 2 of III.3) for Utak's point: find the contact on the TABLE,
+    /// then re-project the Cartesian shapes near it through a window of cells half the size,
+    /// and again, `focus_levels` times. Cells that meet a shape only grow finer, so the
+    /// contact moves forward monotonically and converges to the Cartesian one; a gap
+    /// narrower than the last cells stops Utak.
+    pub fn focus_contact(&self, p: P2, u: P2, d: f64, skip: Option<usize>) -> Option<f64> {
+        const WIN: usize = 16;
+        let own = crate::digital::square_of(p);
+        let mut t = self.point_contact_digital(p, u, d, Ignore { code: skip.map_or(EMPTY, |k| k as u16 + 2), own })?;
+        let mut grid = vec![false; WIN * WIN];
+        for level in 1..=self.cfg.focus_levels {
+            let cell = 0.5f64.powi(level as i32);
+            let mut found = None;
+            let mut t0 = t;
+            while found.is_none() && t0 <= d {
+                // A window of WIN x WIN cells with the point p(t0) in its middle.
+                let q = p + u * t0;
+                let ox = ((q.x / cell).floor() - (WIN / 2) as f64) * cell;
+                let oy = ((q.y / cell).floor() - (WIN / 2) as f64) * cell;
+                grid.iter_mut().for_each(|g| *g = false);
+                let to_win = |v: P2| P2::new((v.x - ox) / cell, (v.y - oy) / cell);
+                let win = crate::geom::Aabb { x0: ox, y0: oy, x1: ox + WIN as f64 * cell, y1: oy + WIN as f64 * cell };
+                let mut stamp = |ring: &[P2]| {
+                    let local: Vec<P2> = ring.iter().map(|&v| to_win(v)).collect();
+                    digitize(&[&local[..]], WIN, WIN, |i, j| grid[j * WIN + i] = true);
+                };
+                for (m, b) in self.bodies.iter().enumerate() {
+                    if Some(m) != skip && b.aabb().meets(win) {
+                        stamp(b.current());
+                    }
+                }
+                for tri in &self.verge_pieces {
+                    if crate::geom::Aabb::of(tri).meets(win) {
+                        stamp(tri);
+                    }
+                }
+                // Slide through the window's closed cells from p(t0). The window holds every
+                // cell within `reach` of p(t0), so contacts up to there are complete.
+                let lp = to_win(q);
+                let reach = (WIN / 2 - 1) as f64 * cell;
+                let mut best = f64::INFINITY;
+                for j in 0..WIN {
+                    for i in 0..WIN {
+                        if grid[j * WIN + i] {
+                            let bx = [i as f64, j as f64, i as f64 + 1.0, j as f64 + 1.0];
+                            if let Some(s) = crate::contact::point_box(lp, u, bx) {
+                                best = best.min(s * cell);
+                            }
+                        }
+                    }
+                }
+                if best <= reach {
+                    if t0 + best > d {
+                        return None;
+                    }
+                    found = Some(t0 + best);
+                } else if t0 + reach >= d {
+                    return None;
+                } else {
+                    t0 += reach;
+                }
+            }
+            match found {
+                Some(f) => t = f,
+                None => return None,
+            }
+        }
+        Some(t)
+    }
+
+    /// Whether no two digital representations overlap and every object's recorded squares
+    /// are its digital representation (the invariant after every action, SPEC §2).
+    pub fn check_invariants(&self) -> Result<(), String> {
+        let mut seen = vec![EMPTY; self.w * self.h];
+        for (i, j) in (0..self.w * self.h).map(|s| (s % self.w, s / self.w)) {
+            if self.owner[j * self.w + i] == VERGE {
+                seen[j * self.w + i] = VERGE;
+            }
+        }
+        let cartesian = self.cfg.mode.is_cartesian();
+        for (k, b) in self.bodies.iter().enumerate() {
+            let mut fault = None;
+            digitize(&[b.current()], self.w, self.h, |i, j| {
+                let s = j * self.w + i;
+                match seen[s] {
+                    EMPTY => seen[s] = k as u16 + 2,
+                    VERGE if !b.movable || cartesian => {}
+                    c if !cartesian => fault = Some(format!("object {:?} overlaps code {c} at ({i}, {j})", b.name)),
+                    _ => {}
+                }
+            });
+            if let Some(f) = fault {
+                return Err(f);
+            }
+        }
+        if !cartesian && seen != self.owner {
+            return Err("the TABLE differs from the objects' digital representations".into());
+        }
+        if !cartesian {
+            let (i, j) = self.utak_square();
+            let c = self.code(i, j);
+            let overlay_ok = c >= 2 && self.bodies[(c - 2) as usize].movable;
+            if c != EMPTY && !overlay_ok {
+                return Err(format!("Utak's square ({i}, {j}) is occupied by code {c}"));
+            }
+        }
+        Ok(())
+    }
+}

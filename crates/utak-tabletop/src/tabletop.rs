@@ -1,0 +1,491 @@
+//! The TABLETOP state: the TABLE array, the objects, Utak, and the options of the simulation.
+
+use crate::body::Body;
+use crate::digital::{digitize, square_of};
+use crate::geom::{simple_polygon_fault, P2, TOL};
+use crate::triangulate::triangles;
+use crate::world::{WorldError, WorldSpec};
+
+/// How contacts are computed (SPEC §2 "Collision modes").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Mode {
+    /// The thesis's TABLETOP: obstacles are the occupied squares; turns are exact.
+    Digital,
+    /// As `Digital`, but turns as the thesis implemented them: 10 degree steps, then
+    /// bisection to 2 degrees (can jump over a small obstacle, figure III.11).
+    Thesis1979,
+    /// Cure 1 of III.3: contacts between the Cartesian shapes; the TABLE is only the broad
+    /// phase. Utak is a disk of diameter `min_gap`.
+    Exact,
+    /// As `Exact`, but slides by the focus method (cure 2): re-projection through ever
+    /// smaller windows.
+    Focus,
+}
+
+impl Mode {
+    /// Parse `"digital" | "thesis1979" | "exact" | "focus"`.
+    pub fn parse(s: &str) -> Option<Mode> {
+        match s.to_ascii_lowercase().as_str() {
+            "digital" => Some(Mode::Digital),
+            "thesis1979" => Some(Mode::Thesis1979),
+            "exact" => Some(Mode::Exact),
+            "focus" => Some(Mode::Focus),
+            _ => None,
+        }
+    }
+    /// The mode's name as [`Mode::parse`] reads it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Mode::Digital => "digital",
+            Mode::Thesis1979 => "thesis1979",
+            Mode::Exact => "exact",
+            Mode::Focus => "focus",
+        }
+    }
+    /// Whether contacts are Cartesian.
+    pub fn is_cartesian(self) -> bool {
+        matches!(self, Mode::Exact | Mode::Focus)
+    }
+}
+
+/// Options of a simulation.
+///
+/// ```
+/// let c = utak_tabletop::Config { epsilon: 0.05, ..Default::default() };
+/// assert_eq!(c.min_gap, 0.02);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Config {
+    /// Contact computation.
+    pub mode: Mode,
+    /// Back-off distance of every halted motion.
+    pub epsilon: f64,
+    /// In the Cartesian modes, a gap narrower than this stops Utak.
+    pub min_gap: f64,
+    /// The grasp rule of figure III.13 (20 nearest squares empty, object in the ring of 24).
+    pub strict_grasp: bool,
+    /// Levels of the focus method (cell size `2^-levels` at the last).
+    pub focus_levels: u32,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config { mode: Mode::Digital, epsilon: 0.01, min_gap: 0.02, strict_grasp: false, focus_levels: 7 }
+    }
+}
+
+/// The answer to an action: `OK`, `HIT!` or `NIL` (SPEC §2 "Actions").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Response {
+    /// Achieved what was intended.
+    Ok,
+    /// Halted early by an obstruction.
+    Hit,
+    /// Not possible in this state; nothing changed.
+    Nil,
+}
+
+impl Response {
+    /// `"OK"`, `"HIT!"` or `"NIL"`, as TABLETOP types it.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Response::Ok => "OK",
+            Response::Hit => "HIT!",
+            Response::Nil => "NIL",
+        }
+    }
+}
+
+/// Which of the five motor outputs an [`ActionResult`] answers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Action {
+    /// `slide(d, dir)`.
+    Slide,
+    /// `hold()`.
+    Hold,
+    /// `letgo()`.
+    Letgo,
+    /// `pushto(d, dir)`.
+    Pushto,
+    /// `turn(phi)`.
+    Turn,
+}
+
+/// What an action did: the intended and achieved amounts (distance or angle) and the response.
+/// This is Utak's proprioception (figure III.15: `(ROLL 5.0 NE)` answered `(4.24264 0.785398)`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ActionResult {
+    /// The action.
+    pub action: Action,
+    /// Intended distance or angle (signed).
+    pub intended: f64,
+    /// Achieved distance or angle (same sign as intended, never larger in magnitude).
+    pub achieved: f64,
+    /// Direction of a slide or pushto (radians clockwise from north, as given).
+    pub direction: f64,
+    /// `OK`, `HIT!` or `NIL`.
+    pub response: Response,
+    /// The object grasped, pushed or turned (index into the objects), if any.
+    pub object: Option<usize>,
+}
+
+impl ActionResult {
+    pub(crate) fn nil(action: Action, intended: f64, direction: f64) -> Self {
+        ActionResult { action, intended, achieved: 0.0, direction, response: Response::Nil, object: None }
+    }
+}
+
+/// Owner code of an empty square.
+pub(crate) const EMPTY: u16 = 0;
+/// Owner code of a verge square.
+pub(crate) const VERGE: u16 = 1;
+
+/// The whole simulated world.
+#[derive(Clone, Debug)]
+pub struct Tabletop {
+    pub(crate) w: usize,
+    pub(crate) h: usize,
+    /// Per square: 0 empty, 1 verge, `k + 2` object `k`.
+    pub(crate) owner: Vec<u16>,
+    pub(crate) verge: Vec<P2>,
+    /// Triangles of the frame between the TABLE's outside and the verge (exact modes).
+    pub(crate) verge_pieces: Vec<[P2; 3]>,
+    pub(crate) bodies: Vec<Body>,
+    pub(crate) utak: P2,
+    pub(crate) heading: f64,
+    pub(crate) holding: Option<usize>,
+    pub(crate) cfg: Config,
+}
+
+impl Tabletop {
+    /// Build a world, or say what is wrong with it (nothing is half-loaded).
+    ///
+    /// ```
+    /// use utak_tabletop::{world::{WorldSpec, ObjectSpec}, geom::P2, Config, Tabletop};
+    /// let mut w = WorldSpec::room(10, 10, P2::new(2.5, 2.5));
+    /// w.objects.push(ObjectSpec { name: "box".into(), colour: 'B', movable: true,
+    ///     polygon: vec![P2::new(5.0, 5.0), P2::new(6.0, 5.0), P2::new(6.0, 6.0)] });
+    /// let e = Tabletop::new(&w, Config::default()).unwrap_err();
+    /// assert_eq!(e.field, "colour");
+    /// ```
+    pub fn new(spec: &WorldSpec, cfg: Config) -> Result<Tabletop, WorldError> {
+        let (w, h) = (spec.width, spec.height);
+        if w == 0 || h == 0 || w > 16384 || h > 16384 {
+            return Err(WorldError::new(None, "size", format!("{w} x {h}: each side must be 1..=16384")));
+        }
+        if !(cfg.epsilon.is_finite() && cfg.epsilon > 0.0 && cfg.epsilon < 1.0) {
+            return Err(WorldError::new(None, "epsilon", format!("{} must be in (0, 1)", cfg.epsilon)));
+        }
+        if !(cfg.min_gap.is_finite() && cfg.min_gap >= 0.0 && cfg.min_gap < 1.0) {
+            return Err(WorldError::new(None, "min_gap", format!("{} must be in [0, 1)", cfg.min_gap)));
+        }
+        let inside_table = |ring: &[P2]| {
+            ring.iter().position(|p| !(p.x >= 0.0 && p.x <= w as f64 && p.y >= 0.0 && p.y <= h as f64))
+        };
+        if let Some(f) = simple_polygon_fault(&spec.verge) {
+            return Err(WorldError::new(None, "verge", format!("polygon {f}")));
+        }
+        if let Some(k) = inside_table(&spec.verge) {
+            return Err(WorldError::new(None, "verge", format!("vertex {k} lies off the {w} x {h} TABLE")));
+        }
+        let verge = crate::geom::ccw(&spec.verge);
+        let frame = [
+            P2::new(-2.0, -2.0),
+            P2::new(w as f64 + 2.0, -2.0),
+            P2::new(w as f64 + 2.0, h as f64 + 2.0),
+            P2::new(-2.0, h as f64 + 2.0),
+        ];
+        let mut owner = vec![EMPTY; w * h];
+        digitize(&[&frame[..], &verge[..]], w, h, |i, j| owner[j * w + i] = VERGE);
+        let mut bodies: Vec<Body> = Vec::with_capacity(spec.objects.len());
+        for (k, o) in spec.objects.iter().enumerate() {
+            let name = Some(o.name.as_str());
+            if o.name.is_empty() {
+                return Err(WorldError::new(Some(&format!("#{k}")), "name", "must not be empty"));
+            }
+            if spec.objects[..k].iter().any(|p| p.name == o.name) {
+                return Err(WorldError::new(name, "name", "is used by an earlier object"));
+            }
+            if !o.colour.is_ascii_uppercase() || o.colour == 'B' {
+                return Err(WorldError::new(
+                    name,
+                    "colour",
+                    format!("{:?} must be one letter A-Z other than B (the verge's)", o.colour),
+                ));
+            }
+            if let Some(f) = simple_polygon_fault(&o.polygon) {
+                return Err(WorldError::new(name, "polygon", format!("polygon {f}")));
+            }
+            if let Some(v) = inside_table(&o.polygon) {
+                return Err(WorldError::new(name, "polygon", format!("vertex {v} lies off the {w} x {h} TABLE")));
+            }
+            if bodies.len() >= (u16::MAX - 2) as usize {
+                return Err(WorldError::new(name, "objects", "too many objects"));
+            }
+            let mut b = Body::new(&o.name, o.colour as u8, o.movable, o.polygon.clone());
+            let code = k as u16 + 2;
+            let mut fault = None;
+            let mut inner = 0usize;
+            let mut squares = Vec::new();
+            digitize(&[b.current()], w, h, |i, j| {
+                let s = j * w + i;
+                match owner[s] {
+                    EMPTY => {
+                        owner[s] = code;
+                        squares.push(s as u32);
+                        inner += 1;
+                    }
+                    VERGE if !o.movable => {}
+                    VERGE => fault = fault.take().or(Some(format!("shares square ({i}, {j}) with the verge"))),
+                    c => {
+                        fault = fault.take().or(Some(format!(
+                            "shares square ({i}, {j}) with object {:?}",
+                            spec.objects[(c - 2) as usize].name
+                        )))
+                    }
+                }
+            });
+            if let Some(f) = fault {
+                return Err(WorldError::new(name, "polygon", f));
+            }
+            if inner == 0 {
+                return Err(WorldError::new(name, "polygon", "lies outside the verge"));
+            }
+            b.squares = squares;
+            bodies.push(b);
+        }
+        let mut t = Tabletop {
+            w,
+            h,
+            owner,
+            verge_pieces: triangles(&frame, &[&verge[..]]),
+            verge,
+            bodies,
+            utak: spec.utak,
+            heading: spec.heading,
+            holding: None,
+            cfg,
+        };
+        if !(spec.heading.is_finite()) {
+            return Err(WorldError::new(None, "utak.heading", format!("{} is not a finite number", spec.heading)));
+        }
+        let p = spec.utak;
+        if !(p.is_finite() && p.x >= 0.0 && p.y >= 0.0 && p.x < w as f64 && p.y < h as f64) {
+            return Err(WorldError::new(None, "utak.position", format!("({}, {}) is not on the TABLE", p.x, p.y)));
+        }
+        for (i, j) in t.closed_squares_at(p) {
+            let c = t.code(i, j);
+            if c != EMPTY {
+                return Err(WorldError::new(
+                    None,
+                    "utak.position",
+                    format!("({}, {}) is in or on square ({i}, {j}) of {}", p.x, p.y, t.code_name(c)),
+                ));
+            }
+        }
+        t.heading = spec.heading;
+        Ok(t)
+    }
+
+    /// The squares whose closed area (grown by [`TOL`]) contains `p`.
+    pub(crate) fn closed_squares_at(&self, p: P2) -> Vec<(i64, i64)> {
+        let mut out = Vec::with_capacity(4);
+        for i in ((p.x - TOL).floor() as i64)..=((p.x + TOL).floor() as i64) {
+            for j in ((p.y - TOL).floor() as i64)..=((p.y + TOL).floor() as i64) {
+                out.push((i, j));
+            }
+        }
+        out
+    }
+
+    /// Owner code of square `(i, j)`; squares off the TABLE are verge.
+    #[inline]
+    pub(crate) fn code(&self, i: i64, j: i64) -> u16 {
+        if i < 0 || j < 0 || i >= self.w as i64 || j >= self.h as i64 {
+            VERGE
+        } else {
+            self.owner[j as usize * self.w + i as usize]
+        }
+    }
+
+    fn code_name(&self, c: u16) -> String {
+        match c {
+            EMPTY => "nothing".into(),
+            VERGE => "the verge".into(),
+            c => format!("object {:?}", self.bodies[(c - 2) as usize].name),
+        }
+    }
+
+    /// TABLE width (columns).
+    pub fn width(&self) -> usize {
+        self.w
+    }
+    /// TABLE height (rows).
+    pub fn height(&self) -> usize {
+        self.h
+    }
+    /// The options in force.
+    pub fn config(&self) -> &Config {
+        &self.cfg
+    }
+    /// Change the options (the world stays as it is).
+    pub fn set_config(&mut self, cfg: Config) {
+        self.cfg = cfg;
+    }
+    /// Utak's position.
+    pub fn utak(&self) -> P2 {
+        self.utak
+    }
+    /// Utak's heading (radians clockwise from north).
+    pub fn heading(&self) -> f64 {
+        self.heading
+    }
+    /// The held object, if any.
+    pub fn holding(&self) -> Option<usize> {
+        self.holding
+    }
+    /// The objects.
+    pub fn bodies(&self) -> &[Body] {
+        &self.bodies
+    }
+    /// The verge polygon (counter-clockwise).
+    pub fn verge(&self) -> &[P2] {
+        &self.verge
+    }
+    /// Utak's square (his digital representation).
+    pub fn utak_square(&self) -> (i64, i64) {
+        square_of(self.utak)
+    }
+
+    /// The colour letter shown on square `(i, j)`: `b'.'` empty, `b'B'` verge, the object's
+    /// letter, or `b'*'` (the BUGMARK) on Utak's square. Off the TABLE: verge.
+    pub fn colour_at(&self, i: i64, j: i64) -> u8 {
+        if (i, j) == self.utak_square() {
+            return b'*';
+        }
+        self.code_colour(self.code(i, j))
+    }
+
+    /// The colour under Utak: the OVERLAY variable of III.1.2.1 (`b'.'` unless his square is
+    /// inside an object's digital representation).
+    pub fn overlay(&self) -> u8 {
+        let (i, j) = self.utak_square();
+        self.code_colour(self.code(i, j))
+    }
+
+    pub(crate) fn code_colour(&self, c: u16) -> u8 {
+        match c {
+            EMPTY => b'.',
+            VERGE => b'B',
+            c => self.bodies[(c - 2) as usize].colour,
+        }
+    }
+
+    /// Write the TABLE as colour letters, `out[j * width + i]` for square `(i, j)`.
+    pub fn fill_table(&self, out: &mut [u8]) {
+        for (o, &c) in out.iter_mut().zip(&self.owner) {
+            *o = self.code_colour(c);
+        }
+        let (i, j) = self.utak_square();
+        if i >= 0 && j >= 0 && (i as usize) < self.w && (j as usize) < self.h {
+            out[j as usize * self.w + i as usize] = b'*';
+        }
+    }
+
+    /// Whether square `(i, j)` is occupied by the verge or an object.
+    pub fn occupied(&self, i: i64, j: i64) -> bool {
+        self.code(i, j) != EMPTY
+    }
+
+    /// Index of the object with this owner code on square `(i, j)`, if an object is there.
+    pub fn object_at(&self, i: i64, j: i64) -> Option<usize> {
+        match self.code(i, j) {
+            EMPTY | VERGE => None,
+            c => Some((c - 2) as usize),
+        }
+    }
+
+    /// The TABLE as text, north up (row `H-1` first), one line per row.
+    pub fn render_ascii(&self) -> String {
+        let mut buf = vec![0u8; self.w * self.h];
+        self.fill_table(&mut buf);
+        let mut s = String::with_capacity((self.w + 1) * self.h);
+        for j in (0..self.h).rev() {
+            s.push_str(std::str::from_utf8(&buf[j * self.w..(j + 1) * self.w]).unwrap());
+            s.push('\n');
+        }
+        s
+    }
+
+    /// A 64-bit fingerprint of the whole state (bit-exact: positions, angles, the TABLE).
+    /// Equal states give equal fingerprints on every platform (FNV-1a).
+    pub fn fingerprint(&self) -> u64 {
+        let mut hsh: u64 = 0xcbf29ce484222325;
+        let mut eat = |v: u64| {
+            for k in 0..8 {
+                hsh ^= (v >> (8 * k)) & 0xff;
+                hsh = hsh.wrapping_mul(0x100000001b3);
+            }
+        };
+        eat(self.utak.x.to_bits());
+        eat(self.utak.y.to_bits());
+        eat(self.heading.to_bits());
+        eat(self.holding.map_or(u64::MAX, |k| k as u64));
+        for b in &self.bodies {
+            eat(b.theta().to_bits());
+            eat(b.offset().x.to_bits());
+            eat(b.offset().y.to_bits());
+        }
+        for chunk in self.owner.chunks(4) {
+            let mut v = 0u64;
+            for (k, &c) in chunk.iter().enumerate() {
+                v |= (c as u64) << (16 * k);
+            }
+            eat(v);
+        }
+        hsh
+    }
+
+    /// Redraw body `k`'s digital representation after it moved.
+    pub(crate) fn redraw(&mut self, k: usize) {
+        let code = k as u16 + 2;
+        let cartesian = self.cfg.mode.is_cartesian();
+        let old = std::mem::take(&mut self.bodies[k].squares);
+        for &s in &old {
+            if self.owner[s as usize] == code {
+                self.owner[s as usize] = EMPTY;
+            }
+        }
+        let (w, h) = (self.w, self.h);
+        let mut squares = old;
+        squares.clear();
+        let owner = &mut self.owner;
+        digitize(&[self.bodies[k].current()], w, h, |i, j| {
+            let s = j * w + i;
+            if owner[s] == EMPTY || cartesian {
+                if owner[s] != VERGE {
+                    owner[s] = code;
+                }
+                squares.push(s as u32);
+            } else {
+                debug_assert!(false, "object {k} claimed occupied square ({i}, {j})");
+            }
+        });
+        self.bodies[k].squares = squares;
+        if cartesian {
+            // In the Cartesian modes representations may share squares: give back the
+            // squares this body left to any other body still on them.
+            let region = self.bodies[k].aabb().inflated(2.0);
+            for m in 0..self.bodies.len() {
+                if m != k && self.bodies[m].aabb().meets(region) {
+                    let c = m as u16 + 2;
+                    for &s in &self.bodies[m].squares {
+                        if self.owner[s as usize] == EMPTY {
+                            self.owner[s as usize] = c;
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,5 @@
+import sys
+
+from utak.cli import main
+
+sys.exit(main())

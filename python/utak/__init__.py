@@ -1,0 +1,7 @@
+"""Utak: Rowat's 1979 simulated robot world and its spatial problem solver.
+
+TABLETOP (the world), UTAK (the robot's body and senses), SHAPE (the skeleton planner) and
+PPA (the perceive-plan-act controller). See the README and ``docs/glossary.md``.
+"""
+
+from utak._core import __version__

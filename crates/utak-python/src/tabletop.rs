@@ -339,6 +339,27 @@ impl PyTabletop {
         Ok(self.inner.focus_contact(self.inner.utak(), u, distance.abs(), self.inner.holding()))
     }
 
+    /// The movable state `(position, heading, holding index, [(theta, dx, dy), ...])`.
+    fn poses(&self) -> ((f64, f64), f64, Option<usize>, Vec<(f64, f64, f64)>) {
+        let (p, h, k, poses) = self.inner.poses();
+        ((p.x, p.y), h, k, poses.into_iter().map(|(t, o)| (t, o.x, o.y)).collect())
+    }
+
+    /// Restore a state saved by `poses()`; refused (ValueError, nothing changed) if it does
+    /// not fit this world.
+    fn restore(
+        &mut self,
+        position: (f64, f64),
+        heading: f64,
+        holding: Option<usize>,
+        poses: Vec<(f64, f64, f64)>,
+    ) -> PyResult<()> {
+        let poses: Vec<(f64, P2)> = poses.into_iter().map(|(t, x, y)| (t, P2::new(x, y))).collect();
+        self.inner
+            .restore(P2::new(position.0, position.1), heading, holding, &poses)
+            .map_err(|e| PyValueError::new_err(format!("restore: {e}")))
+    }
+
     /// An independent copy of the whole state.
     fn copy(&self) -> Self {
         self.clone()
@@ -353,7 +374,31 @@ impl PyTabletop {
     }
 }
 
+/// Check a world without building it: None when valid, else (object, field, message).
+#[pyfunction]
+fn validate_world(
+    size: (usize, usize),
+    verge: Vec<(f64, f64)>,
+    objects: Vec<(String, String, bool, Vec<(f64, f64)>)>,
+    utak: (f64, f64),
+    heading: f64,
+) -> Option<(Option<String>, String, String)> {
+    let mut objs = Vec::with_capacity(objects.len());
+    for (name, colour, movable, polygon) in objects {
+        let mut cs = colour.chars();
+        let c = match (cs.next(), cs.next()) {
+            (Some(c), None) => c,
+            _ => return Some((Some(name), "colour".into(), format!("{colour:?} must be one letter A-Z other than B"))),
+        };
+        objs.push(ObjectSpec { name, colour: c, movable, polygon: points(polygon) });
+    }
+    let spec =
+        WorldSpec { width: size.0, height: size.1, verge: points(verge), objects: objs, utak: P2::new(utak.0, utak.1), heading };
+    Tabletop::new(&spec, Config::default()).err().map(|e| (e.object, e.field, e.message))
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(validate_world, m)?)?;
     m.add_class::<PyTabletop>()?;
     m.add_class::<PyActionResult>()?;
     Ok(())

@@ -100,19 +100,25 @@ impl Body {
     /// Turn clockwise by `psi` about `pivot`.
     pub fn turn_about(&mut self, pivot: P2, psi: f64) {
         let moved_centre = pivot + (self.centre + self.offset - pivot).rotated_cw(psi);
-        self.theta += psi;
-        let (s, c) = self.theta.sin_cos();
-        for (r, &b) in self.rotated.iter_mut().zip(&self.base) {
-            *r = self.centre + (b - self.centre).rotated_cw_sc(s, c);
-        }
-        self.offset = moved_centre - self.centre;
-        self.refresh();
+        self.set_pose(self.theta + psi, moved_centre - self.centre);
     }
 
     /// The current polygon if it were turned by `psi` about `pivot` (for sampling turns).
     pub fn turned_polygon(&self, pivot: P2, psi: f64) -> Vec<P2> {
         let (s, c) = psi.sin_cos();
         self.current.iter().map(|&p| pivot + (p - pivot).rotated_cw_sc(s, c)).collect()
+    }
+
+    /// Put the body at rotation `theta` and offset `offset` (as [`Body::theta`] and
+    /// [`Body::offset`] report them): restoring a saved pose gives bit-identical polygons.
+    pub fn set_pose(&mut self, theta: f64, offset: P2) {
+        self.theta = theta;
+        let (s, c) = theta.sin_cos();
+        for (r, &b) in self.rotated.iter_mut().zip(&self.base) {
+            *r = self.centre + (b - self.centre).rotated_cw_sc(s, c);
+        }
+        self.offset = offset;
+        self.refresh();
     }
 
     fn refresh(&mut self) {

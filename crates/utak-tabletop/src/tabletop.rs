@@ -446,6 +446,53 @@ impl Tabletop {
         hsh
     }
 
+    /// The movable state: Utak's position, heading, the held object, and every object's pose
+    /// `(theta, offset)`. With [`Tabletop::restore`] this saves and restores a state exactly.
+    pub fn poses(&self) -> (P2, f64, Option<usize>, Vec<(f64, P2)>) {
+        (self.utak, self.heading, self.holding, self.bodies.iter().map(|b| (b.theta(), b.offset())).collect())
+    }
+
+    /// Restore a state saved by [`Tabletop::poses`] on a tabletop built from the same world.
+    /// Refused, changing nothing, when the counts do not match or the poses would make
+    /// digital representations overlap.
+    pub fn restore(&mut self, utak: P2, heading: f64, holding: Option<usize>, poses: &[(f64, P2)]) -> Result<(), String> {
+        if poses.len() != self.bodies.len() {
+            return Err(format!("{} poses for {} objects", poses.len(), self.bodies.len()));
+        }
+        if holding.is_some_and(|k| k >= self.bodies.len()) {
+            return Err("holding names no object".into());
+        }
+        let mut next = self.clone();
+        next.utak = utak;
+        next.heading = heading;
+        next.holding = holding;
+        for (k, &(theta, off)) in poses.iter().enumerate() {
+            if next.bodies[k].movable {
+                next.bodies[k].set_pose(theta, off);
+            }
+        }
+        for k in 0..next.bodies.len() {
+            if next.bodies[k].movable {
+                let code = k as u16 + 2;
+                for &s in &next.bodies[k].squares.clone() {
+                    if next.owner[s as usize] == code {
+                        next.owner[s as usize] = EMPTY;
+                    }
+                }
+            }
+        }
+        for k in 0..next.bodies.len() {
+            if next.bodies[k].movable {
+                next.redraw(k);
+            }
+        }
+        if !next.cfg.mode.is_cartesian() {
+            next.check_invariants()?;
+        }
+        *self = next;
+        Ok(())
+    }
+
     /// Redraw body `k`'s digital representation after it moved.
     pub(crate) fn redraw(&mut self, k: usize) {
         let code = k as u16 + 2;
@@ -468,7 +515,8 @@ impl Tabletop {
                 }
                 squares.push(s as u32);
             } else {
-                debug_assert!(false, "object {k} claimed occupied square ({i}, {j})");
+                // Only a restore of impossible poses gets here; check_invariants reports it.
+                squares.push(s as u32);
             }
         });
         self.bodies[k].squares = squares;

@@ -1,0 +1,232 @@
+"""TABLETOP: the simulated world and UTAK's five actions (thesis III.1-III.2, A.1).
+
+The state lives in Rust (:class:`utak._core.Tabletop`); this class adds the Python
+conveniences: the world it came from, object views, pickling.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from utak import _core
+from utak.world import World
+
+Direction = float | str
+MODES = ("digital", "thesis1979", "exact", "focus")
+
+
+@dataclass(frozen=True)
+class UtakView:
+    """Utak's body: ``position`` (x, y) and ``heading`` (radians clockwise from north)."""
+
+    position: tuple[float, float]
+    heading: float
+    square: tuple[int, int]
+
+
+class ObjectView:
+    """A live view of one object: ``name``, ``colour``, ``movable``, ``polygon`` (current
+    Cartesian representation, (n, 2)), ``base``, ``theta`` and ``squares``."""
+
+    __slots__ = ("_t", "_k", "name", "colour", "movable")
+
+    def __init__(self, core: _core.Tabletop, k: int) -> None:
+        self._t = core
+        self._k = k
+        self.name, self.colour, self.movable = core.object_info(k)
+
+    @property
+    def polygon(self) -> np.ndarray:
+        return self._t.object_polygon(self._k)
+
+    @property
+    def base(self) -> np.ndarray:
+        return self._t.object_base(self._k)
+
+    @property
+    def theta(self) -> float:
+        return self._t.object_theta(self._k)
+
+    @property
+    def squares(self) -> list[tuple[int, int]]:
+        return self._t.object_squares(self._k)
+
+    def __repr__(self) -> str:
+        kind = "movable" if self.movable else "fixed"
+        return f"<object {self.name!r} colour {self.colour} {kind}>"
+
+
+class Tabletop:
+    """A running TABLETOP world.
+
+    Parameters
+    ----------
+    world : World, dict, path or int
+        The world (a predefined number 0-8 is accepted).
+    mode : {"digital", "thesis1979", "exact", "focus"}
+        Contact computation: the thesis's TABLE (default); the thesis's implemented 10-degree
+        turns; Cartesian contacts (cure 1 of III.3); Cartesian with focus-method slides (cure 2).
+    epsilon : float
+        Back-off distance of every halted motion.
+    min_gap : float
+        In the Cartesian modes a gap narrower than this stops Utak.
+    strict_grasp : bool
+        The grasp rule of figure III.13.
+    focus_levels : int
+        Levels of the focus method.
+
+    Examples
+    --------
+    >>> t = Tabletop(World.predefined(0))
+    >>> r = t.slide(5.0, "NE")
+    >>> r.response, round(r.achieved, 5)
+    ('OK', 5.0)
+    >>> t.hold().response          # nothing movable adjacent
+    'NIL'
+
+    References
+    ----------
+    Rowat (1979), III.1 (TABLETOP), III.2.2 (UTAK's motor outputs), A.1 (user's manual).
+    """
+
+    def __init__(
+        self,
+        world: World | dict[str, Any] | str | int,
+        mode: str = "digital",
+        epsilon: float = 0.01,
+        min_gap: float = 0.02,
+        strict_grasp: bool = False,
+        focus_levels: int = 7,
+    ) -> None:
+        self.world = World.coerce(world)
+        self._options = dict(mode=mode, epsilon=epsilon, min_gap=min_gap, strict_grasp=strict_grasp, focus_levels=focus_levels)
+        self._t = _core.Tabletop(*self.world._core_args(), **self._options)
+        self._names = self._t.object_names()
+        self.objects: dict[str, ObjectView] = {n: ObjectView(self._t, k) for k, n in enumerate(self._names)}
+
+    # -- the five actions -----------------------------------------------------------------
+    def slide(self, distance: float, direction: Direction) -> _core.ActionResult:
+        """Free Utak moves ``distance`` along ``direction`` and halts ``epsilon`` before the
+        first contact with a closed occupied square (SPEC §2). Alias: :meth:`roll`."""
+        return self._t.slide(distance, direction)
+
+    roll = slide
+
+    def hold(self, which: Direction | None = None) -> _core.ActionResult:
+        """Grasp an adjacent movable object; ``which`` (a direction or a colour letter) picks
+        one of several, else the first in the order N NE E SE S SW W NW."""
+        return self._t.hold(which)
+
+    def letgo(self) -> _core.ActionResult:
+        """Release the held object."""
+        return self._t.letgo()
+
+    def pushto(self, distance: float, direction: Direction) -> _core.ActionResult:
+        """Translate Utak and the held object together."""
+        return self._t.pushto(distance, direction)
+
+    def turn(self, radians: float) -> _core.ActionResult:
+        """Rotate Utak and the held object about Utak by ``radians`` (positive clockwise)."""
+        return self._t.turn(radians)
+
+    def turnd(self, degrees: float) -> _core.ActionResult:
+        """Rotate by ``degrees`` (positive clockwise)."""
+        return self._t.turnd(degrees)
+
+    # -- state ----------------------------------------------------------------------------
+    @property
+    def table(self) -> np.ndarray:
+        """uint8 (H, W): ``table[j, i]`` is square (i, j) as a colour code (``ord('.')``
+        empty, ``ord('B')`` verge, ``ord('*')`` Utak)."""
+        return self._t.table
+
+    @property
+    def utak(self) -> UtakView:
+        """Utak's position, heading and square."""
+        return UtakView(self._t.position, self._t.heading, self._t.utak_square)
+
+    @property
+    def position(self) -> tuple[float, float]:
+        return self._t.position
+
+    @property
+    def heading(self) -> float:
+        return self._t.heading
+
+    @property
+    def holding(self) -> str | None:
+        """Name of the held object, or None."""
+        return self._t.holding
+
+    @property
+    def overlay(self) -> str:
+        """The OVERLAY colour under Utak (III.1.2.1): '.' unless inside an object's square."""
+        return self._t.overlay
+
+    @property
+    def size(self) -> tuple[int, int]:
+        return self._t.size
+
+    @property
+    def mode(self) -> str:
+        return self._t.mode
+
+    @property
+    def epsilon(self) -> float:
+        return self._t.epsilon
+
+    @property
+    def core(self) -> _core.Tabletop:
+        """The Rust state (for bulk work without Python overhead)."""
+        return self._t
+
+    def render_ascii(self) -> str:
+        """The TABLE as text, north up, ``*`` for Utak."""
+        return self._t.render_ascii()
+
+    def fingerprint(self) -> int:
+        """A 64-bit fingerprint of the whole state, equal for bit-identical states."""
+        return self._t.fingerprint()
+
+    def check_invariants(self) -> None:
+        """Raise ValueError if digital representations overlap (overlay aside)."""
+        self._t.check_invariants()
+
+    def focus_contact(self, distance: float, direction: Direction) -> float | None:
+        """The focus method's contact distance for a slide from Utak's position."""
+        return self._t.focus_contact(distance, direction)
+
+    def copy(self) -> Tabletop:
+        """An independent copy of the whole state (cheap: planners try actions on copies)."""
+        new = Tabletop.__new__(Tabletop)
+        new.world = self.world
+        new._options = dict(self._options)
+        new._t = self._t.copy()
+        new._names = self._names
+        new.objects = {n: ObjectView(new._t, k) for k, n in enumerate(self._names)}
+        return new
+
+    __copy__ = copy
+
+    def __deepcopy__(self, memo: dict[int, Any]) -> Tabletop:
+        return self.copy()
+
+    def __getstate__(self) -> dict[str, Any]:
+        return {"world": self.world.to_dict(), "options": self._options, "poses": self._t.poses()}
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.__init__(World.from_dict(state["world"]), **state["options"])  # type: ignore[misc]
+        self._t.restore(*state["poses"])
+
+    def __getattr__(self, name: str) -> Any:
+        # Core methods added by other parts (the senses) are reachable directly.
+        if name.startswith("__") or name == "_t":
+            raise AttributeError(name)
+        return getattr(self._t, name)
+
+    def __repr__(self) -> str:
+        x, y = self.position
+        return f"<Tabletop {self.world.name!r} {self.size[0]}x{self.size[1]} mode={self.mode} utak=({x:.3f}, {y:.3f})>"

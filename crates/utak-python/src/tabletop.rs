@@ -397,7 +397,39 @@ fn validate_world(
     Tabletop::new(&spec, Config::default()).err().map(|e| (e.object, e.field, e.message))
 }
 
+/// A seeded cluttered room (`size` x `size`, `count` rectangles and L-shapes) as a
+/// `utak-world/1` dict, for benchmarks and stress tests.
+#[pyfunction]
+fn scene_cluttered<'py>(py: Python<'py>, size: usize, count: usize, seed: u64) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    if !(16..=16384).contains(&size) {
+        return Err(PyValueError::new_err(format!("scene_cluttered: size {size} must be in 16..=16384")));
+    }
+    let w = utak_tabletop::scenes::cluttered(size, count, seed);
+    let d = pyo3::types::PyDict::new(py);
+    let pts = |v: &[P2]| v.iter().map(|p| vec![p.x, p.y]).collect::<Vec<_>>();
+    d.set_item("format", "utak-world/1")?;
+    d.set_item("name", format!("cluttered {size} x {size}, {count} objects, seed {seed}"))?;
+    d.set_item("size", vec![w.width, w.height])?;
+    d.set_item("verge", pts(&w.verge))?;
+    let objs = pyo3::types::PyList::empty(py);
+    for o in &w.objects {
+        let od = pyo3::types::PyDict::new(py);
+        od.set_item("name", &o.name)?;
+        od.set_item("colour", o.colour.to_string())?;
+        od.set_item("movable", o.movable)?;
+        od.set_item("polygon", pts(&o.polygon))?;
+        objs.append(od)?;
+    }
+    d.set_item("objects", objs)?;
+    let u = pyo3::types::PyDict::new(py);
+    u.set_item("position", vec![w.utak.x, w.utak.y])?;
+    u.set_item("heading", w.heading)?;
+    d.set_item("utak", u)?;
+    Ok(d)
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(scene_cluttered, m)?)?;
     m.add_function(wrap_pyfunction!(validate_world, m)?)?;
     m.add_class::<PyTabletop>()?;
     m.add_class::<PyActionResult>()?;

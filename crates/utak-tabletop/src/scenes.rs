@@ -1,0 +1,68 @@
+//! Seeded synthetic worlds for benchmarks and stress tests: a large TABLE strewn with
+//! non-overlapping rectangles and L-shapes.
+
+use crate::geom::P2;
+use crate::world::{ObjectSpec, WorldSpec};
+
+/// A small deterministic generator (SplitMix64), so scenes are identical everywhere.
+#[derive(Clone, Debug)]
+pub struct SplitMix(pub u64);
+
+impl SplitMix {
+    /// Next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E3779B97F4A7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58476D1CE4E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D049BB133111EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in `[0, 1)`.
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+    /// Uniform in `[a, b)`.
+    pub fn range(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * self.unit()
+    }
+}
+
+/// A `size x size` room with `count` objects (every fourth an L, the rest rectangles; every
+/// other one movable) placed without sharing squares, and Utak on a free square near the
+/// middle.
+///
+/// ```
+/// let w = utak_tabletop::scenes::cluttered(256, 30, 7);
+/// let t = utak_tabletop::Tabletop::new(&w, Default::default()).unwrap();
+/// assert_eq!(t.bodies().len(), 30);
+/// ```
+pub fn cluttered(size: usize, count: usize, seed: u64) -> WorldSpec {
+    let mut rng = SplitMix(seed);
+    let mut w = WorldSpec::room(size, size, P2::new(size as f64 / 2.0 + 0.5, size as f64 / 2.0 + 0.5));
+    let mut taken: Vec<[f64; 4]> = vec![];
+    let (cx, cy) = (size as f64 / 2.0, size as f64 / 2.0);
+    taken.push([cx - 3.0, cy - 3.0, cx + 4.0, cy + 4.0]);
+    let mut k = 0;
+    while w.objects.len() < count && k < count * 200 {
+        k += 1;
+        let (bw, bh) = (rng.range(1.5, 9.0), rng.range(1.5, 9.0));
+        let x0 = rng.range(3.0, size as f64 - 3.0 - bw);
+        let y0 = rng.range(3.0, size as f64 - 3.0 - bh);
+        let b = [x0 - 2.0, y0 - 2.0, x0 + bw + 2.0, y0 + bh + 2.0];
+        if taken.iter().any(|t| b[0] < t[2] && t[0] < b[2] && b[1] < t[3] && t[1] < b[3]) {
+            continue;
+        }
+        taken.push(b);
+        let n = w.objects.len();
+        let polygon = if n % 4 == 3 && bw > 3.0 && bh > 3.0 {
+            let (aw, ah) = (bw * 0.4, bh * 0.4);
+            vec![P2::new(x0, y0), P2::new(x0 + bw, y0), P2::new(x0 + bw, y0 + ah), P2::new(x0 + aw, y0 + ah),
+                 P2::new(x0 + aw, y0 + bh), P2::new(x0, y0 + bh)]
+        } else {
+            vec![P2::new(x0, y0), P2::new(x0 + bw, y0), P2::new(x0 + bw, y0 + bh), P2::new(x0, y0 + bh)]
+        };
+        let colour = [b'A', b'C', b'D', b'E', b'F', b'G'][n % 6] as char;
+        w.objects.push(ObjectSpec { name: format!("ob{n}"), colour, movable: n % 2 == 0, polygon });
+    }
+    w
+}

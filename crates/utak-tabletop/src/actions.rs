@@ -144,8 +144,9 @@ impl Tabletop {
                     let x = (b - d).rem_euclid(std::f64::consts::TAU);
                     x.min(std::f64::consts::TAU - x)
                 };
+                // The neighbour whose compass sector holds the direction (strict: the nearest).
                 let best = cands.iter().copied().min_by(|a, b| gap(a.1).total_cmp(&gap(b.1)));
-                best.filter(|c| self.cfg.strict_grasp || gap(c.1) < 1e-9)
+                best.filter(|c| self.cfg.strict_grasp || gap(c.1) <= std::f64::consts::PI / 8.0 + 1e-12)
             }
         };
         if let Some((k, bearing)) = pick {

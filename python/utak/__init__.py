@@ -4,8 +4,8 @@ TABLETOP (the world), UTAK (the robot's body and senses), SHAPE (the skeleton pl
 PPA (the perceive-plan-act controller). See the README and ``docs/glossary.md``.
 """
 
-from utak._core import ActionResult, __version__
+from utak._core import ActionResult, RetinalImpression, __version__
 from utak.tabletop import Tabletop
 from utak.world import World, WorldError, WorldObject
 
-__all__ = ["ActionResult", "Tabletop", "World", "WorldError", "WorldObject", "__version__"]
+__all__ = ["ActionResult", "RetinalImpression", "Tabletop", "World", "WorldError", "WorldObject", "__version__"]

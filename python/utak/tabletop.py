@@ -136,6 +136,19 @@ class Tabletop:
         """Rotate by ``degrees`` (positive clockwise)."""
         return self._t.turnd(degrees)
 
+    # -- the senses (III.2.2) -------------------------------------------------------------
+    def retina(self) -> _core.RetinalImpression:
+        """The retinal impression: 160 fields of graylevels centred on Utak (SPEC §3)."""
+        return self._t.retina()
+
+    def retina_at(self, i: int, j: int) -> _core.RetinalImpression:
+        """The retinal impression Utak would have with his square at ``(i, j)``."""
+        return self._t.retina_at(i, j)
+
+    def tactile(self) -> list[str]:
+        """The tactile impression: colours of the 8 adjacent squares, N NE E SE S SW W NW."""
+        return self._t.tactile()
+
     # -- state ----------------------------------------------------------------------------
     @property
     def table(self) -> np.ndarray:

@@ -1,1 +1,786 @@
 //! Integration tests: contact_oracle.
+//!
+//! The achieved amounts of `slide`, `pushto` and `turn` are compared with an independent
+//! computation of the first contact (SPEC §2), over thousands of seeded random worlds and
+//! actions, concave objects included. The oracle shares no code with the implementation:
+//!
+//! - Utak's point (slide, and his own contact in pushto): the instants where his segment
+//!   crosses a grid line are enumerated; at each crossing the point lies on the closed area
+//!   of the 2 (or 4, at a grid corner) squares around it, so the first crossing that touches
+//!   an occupied square other than his own is the contact.
+//! - A moving polygon (pushto, turn), with an obstacle (an occupied square; in the Cartesian
+//!   modes another object's polygon or the outside of the verge): for polygons in general
+//!   position the overlap of the open interiors can only start or stop at an instant where a
+//!   vertex of one crosses an edge of the other. All such instants are solved for (a line
+//!   crossing for translations, a circle crossing for rotations), and the overlap is tested
+//!   with exact predicates (proper edge crossing, vertex strictly inside) at the midpoint of
+//!   each interval between them: the first interval with an overlap starts the contact.
+//!   This is checked against plain fine sampling in `event_oracle_agrees_with_sampling`.
+//!
+//! The implementation counts an overlap only when it is deeper than `geom::TOL` (and grows
+//! Utak's closed squares by `TOL`); so its contact may differ from the oracle's by that
+//! tolerance divided by the approach rate `|V . n|` at the contact (`V` the velocity of the
+//! contact point, `n` the normal of the edge touched). Every comparison allows exactly that
+//! (rates are floored at 0.01) plus 1e-9 of rounding, and no more.
+//!
+//! The random worlds are in general position: vertices are random floats and random
+//! rotations, so no vertex lies exactly on a grid line, and grazing windows shorter than
+//! 1e-9 (which the tolerance rule may legitimately miss) have probability about 1e-9 per pair.
+
+use crate::digital_oracle::*;
+use utak_tabletop::geom::{direction, P2, TOL};
+use utak_tabletop::world::ObjectSpec;
+use utak_tabletop::{Config, Grasp, Mode, Response, Tabletop};
+
+const RATE_FLOOR: f64 = 0.01;
+
+/// A first contact and how late the implementation may legitimately report it.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Hit {
+    pub t: f64,
+    pub late: f64,
+    pub early: f64,
+}
+
+fn earlier(a: Option<Hit>, b: Option<Hit>) -> Option<Hit> {
+    match (a, b) {
+        (Some(x), Some(y)) => Some(if y.t < x.t { y } else { x }),
+        (x, y) => x.or(y),
+    }
+}
+
+/// The first `t > 0` (within `d`) at which point `p + t u` lies in the closed area of a
+/// square for which `blocks(i, j)` holds, his own square `own` never counting.
+pub(crate) fn point_contact(p: P2, u: P2, d: f64, own: (i64, i64), blocks: &dyn Fn(i64, i64) -> bool) -> Option<Hit> {
+    // (t, crossed x-line k?, crossed y-line k?)
+    let mut ev: Vec<(f64, Option<i64>, Option<i64>)> = Vec::new();
+    for (pc, uc, is_x) in [(p.x, u.x, true), (p.y, u.y, false)] {
+        if uc == 0.0 {
+            continue;
+        }
+        let end = pc + uc * d;
+        let (lo, hi) = (pc.min(end).floor() as i64, pc.max(end).ceil() as i64);
+        for k in lo..=hi {
+            let t = (k as f64 - pc) / uc;
+            if t > 0.0 && t <= d {
+                ev.push(if is_x { (t, Some(k), None) } else { (t, None, Some(k)) });
+            }
+        }
+    }
+    ev.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // Merge crossings at the same instant (the point passes a grid corner).
+    let mut merged: Vec<(f64, Option<i64>, Option<i64>)> = Vec::new();
+    for e in ev {
+        match merged.last_mut() {
+            Some(m) if (e.0 - m.0).abs() < 1e-12 => {
+                m.1 = m.1.or(e.1);
+                m.2 = m.2.or(e.2);
+            }
+            _ => merged.push(e),
+        }
+    }
+    let rate_x = u.x.abs().max(RATE_FLOOR);
+    let rate_y = u.y.abs().max(RATE_FLOOR);
+    // The open interval before the first crossing lies inside one square.
+    let t1 = merged.first().map_or(d, |e| e.0);
+    let q = p + u * (0.5 * t1);
+    let s0 = (q.x.floor() as i64, q.y.floor() as i64);
+    if s0 != own && blocks(s0.0, s0.1) {
+        return Some(Hit { t: 0.0, late: 0.0, early: 0.0 });
+    }
+    for (t, kx, ky) in merged {
+        let q = p + u * t;
+        let xs: Vec<i64> = match kx {
+            Some(k) => vec![k - 1, k],
+            None => vec![q.x.floor() as i64],
+        };
+        let ys: Vec<i64> = match ky {
+            Some(k) => vec![k - 1, k],
+            None => vec![q.y.floor() as i64],
+        };
+        for &i in &xs {
+            for &j in &ys {
+                if (i, j) != own && blocks(i, j) {
+                    // The implementation grows closed squares by TOL: it may stop earlier.
+                    let mut early: f64 = 0.0;
+                    if kx.is_some() {
+                        early = early.max(TOL / rate_x);
+                    }
+                    if ky.is_some() {
+                        early = early.max(TOL / rate_y);
+                    }
+                    return Some(Hit { t, late: 0.0, early: 2.0 * early });
+                }
+            }
+        }
+    }
+    None
+}
+
+/// An obstacle for a moving polygon: the interior of a ring, or the outside of the verge.
+#[derive(Clone, Copy)]
+pub(crate) enum Region<'a> {
+    Inside(&'a [P2]),
+    Outside(&'a [P2]),
+}
+
+impl Region<'_> {
+    fn ring(&self) -> &[P2] {
+        match self {
+            Region::Inside(r) | Region::Outside(r) => r,
+        }
+    }
+    /// Overlap of the open interiors at a generic configuration.
+    fn overlaps(&self, moving: &[P2]) -> bool {
+        match *self {
+            Region::Inside(q) => interiors_overlap_generic(moving, q),
+            Region::Outside(v) => {
+                let (na, nb) = (moving.len(), v.len());
+                for i in 0..na {
+                    for j in 0..nb {
+                        if cross_properly(moving[i], moving[(i + 1) % na], v[j], v[(j + 1) % nb]) {
+                            return true;
+                        }
+                    }
+                }
+                moving.iter().any(|&p| !inside(v, p)) || v.iter().any(|&q| inside(moving, q))
+            }
+        }
+    }
+}
+
+/// A rigid motion of the held object, by a parameter `t >= 0` (distance or angle).
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Motion {
+    Translate(P2),
+    /// About the centre, clockwise when `cw`.
+    Rotate(P2, bool),
+}
+
+impl Motion {
+    fn pose(&self, poly: &[P2], t: f64) -> Vec<P2> {
+        match *self {
+            Motion::Translate(u) => poly.iter().map(|&v| v + u * t).collect(),
+            Motion::Rotate(c, cw) => {
+                let a = if cw { t } else { -t };
+                poly.iter().map(|&v| c + (v - c).rotated_cw(a)).collect()
+            }
+        }
+    }
+    /// Velocity (per unit of the parameter) of the moving point now at `x`.
+    fn velocity(&self, x: P2) -> P2 {
+        match *self {
+            Motion::Translate(u) => u,
+            Motion::Rotate(c, cw) => {
+                let r = x - c;
+                // Clockwise (compass) rotation: d/dpsi of r rotated_cw(psi) at 0 is (r.y, -r.x).
+                let v = P2::new(r.y, -r.x);
+                if cw {
+                    v
+                } else {
+                    -v
+                }
+            }
+        }
+    }
+}
+
+fn edge_normal(a: P2, b: P2) -> P2 {
+    let e = b - a;
+    let l = e.norm();
+    P2::new(-e.y / l, e.x / l)
+}
+
+/// Points of the closed segment ab at distance r from c, via the foot of the perpendicular.
+fn circle_hits(c: P2, r: f64, a: P2, b: P2) -> Vec<P2> {
+    let e = b - a;
+    let l = e.norm();
+    if l == 0.0 {
+        return vec![];
+    }
+    let dir = e * (1.0 / l);
+    let s_foot = (c - a).dot(dir);
+    let foot = a + dir * s_foot;
+    let h2 = (c - foot).dot(c - foot);
+    if r * r < h2 {
+        return vec![];
+    }
+    let half = (r * r - h2).sqrt();
+    [s_foot - half, s_foot + half]
+        .into_iter()
+        .filter(|&s| s >= -1e-9 && s <= l + 1e-9)
+        .map(|s| a + dir * s.clamp(0.0, l))
+        .collect()
+}
+
+/// Compass bearing of a vector (clockwise from north).
+fn bearing(v: P2) -> f64 {
+    v.x.atan2(v.y)
+}
+
+/// Turn angle in `[0, 2 pi)` taking direction `from` onto `to` in the motion's sense.
+fn turn_angle(from: P2, to: P2, cw: bool) -> f64 {
+    let d = bearing(to) - bearing(from);
+    (if cw { d } else { -d }).rem_euclid(std::f64::consts::TAU)
+}
+
+/// The instants in `[0, tmax]` at which a vertex of `poly` (moving) crosses an edge of
+/// `ring` (fixed) or a vertex of `ring` crosses an edge of `poly`, each with the approach
+/// rate `|V . n|` and speed `|V|` there.
+fn events(poly: &[P2], ring: &[P2], m: Motion, tmax: f64) -> Vec<(f64, f64, f64)> {
+    let mut out = Vec::new();
+    let (np, nr) = (poly.len(), ring.len());
+    match m {
+        Motion::Translate(u) => {
+            // Vertex v + t u on fixed edge ab; fixed vertex q on moving edge: q - t u on ab.
+            let mut solve = |v: P2, w: P2, a: P2, b: P2| {
+                let e = b - a;
+                let den = w.cross(e);
+                if den.abs() < 1e-15 {
+                    return;
+                }
+                let t = (a - v).cross(e) / den;
+                let s = (v + w * t - a).dot(e) / e.dot(e);
+                if (-1e-9..=1.0 + 1e-9).contains(&s) && t >= 0.0 && t <= tmax {
+                    let n = edge_normal(a, b);
+                    out.push((t, w.dot(n).abs(), 1.0));
+                }
+            };
+            for &v in poly {
+                for k in 0..nr {
+                    solve(v, u, ring[k], ring[(k + 1) % nr]);
+                }
+            }
+            for &q in ring {
+                for k in 0..np {
+                    solve(q, -u, poly[k], poly[(k + 1) % np]);
+                }
+            }
+        }
+        Motion::Rotate(c, cw) => {
+            for &v in poly {
+                let r = (v - c).norm();
+                for k in 0..nr {
+                    let (a, b) = (ring[k], ring[(k + 1) % nr]);
+                    for x in circle_hits(c, r, a, b) {
+                        let t = turn_angle(v - c, x - c, cw);
+                        if t <= tmax {
+                            let vel = m.velocity(x);
+                            out.push((t, vel.dot(edge_normal(a, b)).abs(), vel.norm()));
+                        }
+                    }
+                }
+            }
+            for &q in ring {
+                let r = (q - c).norm();
+                for k in 0..np {
+                    let (a, b) = (poly[k], poly[(k + 1) % np]);
+                    for x in circle_hits(c, r, a, b) {
+                        let t = turn_angle(x - c, q - c, cw);
+                        if t <= tmax {
+                            // In the moving frame: the polygon's point x meets q.
+                            let vel = m.velocity(x);
+                            out.push((t, vel.dot(edge_normal(a, b)).abs(), vel.norm()));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The first `t` in `[0, tmax]` at which `poly` under motion `m` overlaps the obstacle.
+pub(crate) fn body_contact(poly: &[P2], m: Motion, ob: Region, tmax: f64) -> Option<Hit> {
+    let mut ev = events(poly, ob.ring(), m, tmax);
+    ev.push((0.0, 1.0, 1.0));
+    ev.push((tmax, 1.0, 1.0));
+    ev.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for k in 0..ev.len() - 1 {
+        let (t0, t1) = (ev[k].0, ev[k + 1].0);
+        if t1 <= t0 {
+            continue;
+        }
+        let mid = 0.5 * (t0 + t1);
+        if ob.overlaps(&m.pose(poly, mid)) {
+            if t0 == 0.0 {
+                return Some(Hit { t: 0.0, late: 0.0, early: 0.0 });
+            }
+            // The slowest approach among the events at t0 bounds the tolerance's effect.
+            let mut late: f64 = 0.0;
+            for e in ev.iter().filter(|e| (e.0 - t0).abs() <= 1e-12) {
+                late = late.max(3.0 * TOL / e.1.max(RATE_FLOOR * e.2).max(1e-300));
+            }
+            return Some(Hit { t: t0, late, early: 0.0 });
+        }
+    }
+    None
+}
+
+/// Occupancy by the oracle's own digitisation of the state: 0 empty, 1 verge, k+2 object k;
+/// squares off the TABLE are verge.
+pub(crate) struct Occ {
+    w: i64,
+    h: i64,
+    tab: Vec<usize>,
+}
+
+impl Occ {
+    pub(crate) fn of(t: &Tabletop) -> Occ {
+        let tab = oracle_table(t);
+        let tab = tab
+            .into_iter()
+            .enumerate()
+            .map(|(s, c)| c.unwrap_or_else(|| panic!("oracle: square {s} claimed twice")))
+            .collect();
+        Occ { w: t.width() as i64, h: t.height() as i64, tab }
+    }
+    pub(crate) fn code(&self, i: i64, j: i64) -> usize {
+        if i < 0 || j < 0 || i >= self.w || j >= self.h {
+            1
+        } else {
+            self.tab[(j * self.w + i) as usize]
+        }
+    }
+}
+
+/// Oracle contact of held body `k` under motion `m` with the occupied squares (its own
+/// squares erased), within `tmax`, the candidate squares being those meeting `region`.
+fn body_contact_digital(t: &Tabletop, occ: &Occ, k: usize, m: Motion, tmax: f64) -> Option<Hit> {
+    let poly = t.bodies()[k].current();
+    let (mut x0, mut y0, mut x1, mut y1) = (f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
+    let mut grow = |p: P2| {
+        x0 = x0.min(p.x);
+        y0 = y0.min(p.y);
+        x1 = x1.max(p.x);
+        y1 = y1.max(p.y);
+    };
+    match m {
+        Motion::Translate(u) => {
+            for &p in poly {
+                grow(p);
+                grow(p + u * tmax);
+            }
+        }
+        Motion::Rotate(c, _) => {
+            let r = poly.iter().map(|&v| (v - c).norm()).fold(0.0, f64::max);
+            grow(c + P2::new(r, r));
+            grow(c - P2::new(r, r));
+        }
+    }
+    let mut best = None;
+    for j in (y0.floor() as i64 - 1)..=(y1.ceil() as i64) {
+        for i in (x0.floor() as i64 - 1)..=(x1.ceil() as i64) {
+            let c = occ.code(i, j);
+            if c == 0 || c == k + 2 {
+                continue;
+            }
+            let sq = square_ring(i, j, 0.0);
+            best = earlier(best, body_contact(poly, m, Region::Inside(&sq), tmax));
+        }
+    }
+    best
+}
+
+/// Oracle contact of body `k` under `m` with the Cartesian obstacles: every other object's
+/// polygon and the outside of the verge.
+fn body_contact_exact(t: &Tabletop, k: usize, m: Motion, tmax: f64) -> Option<Hit> {
+    let poly = t.bodies()[k].current();
+    let mut best = body_contact(poly, m, Region::Outside(t.verge()), tmax);
+    for (n, b) in t.bodies().iter().enumerate() {
+        if n != k {
+            best = earlier(best, body_contact(poly, m, Region::Inside(b.current()), tmax));
+        }
+    }
+    best
+}
+
+/// The first `t >= 0` at which `p + t u` comes within `r` of the closed segment ab.
+fn disk_segment(p: P2, u: P2, r: f64, a: P2, b: P2) -> Option<f64> {
+    let lin = |c0: f64, c1: f64, lo: f64, hi: f64| -> (f64, f64) {
+        if c1 == 0.0 {
+            if c0 >= lo && c0 <= hi {
+                (f64::NEG_INFINITY, f64::INFINITY)
+            } else {
+                (1.0, 0.0)
+            }
+        } else {
+            let (x, y) = ((lo - c0) / c1, (hi - c0) / c1);
+            (x.min(y), x.max(y))
+        }
+    };
+    let e = b - a;
+    let l = e.norm();
+    let dir = e * (1.0 / l);
+    let n = P2::new(-dir.y, dir.x);
+    let f = p - a;
+    let (s_lo, s_hi) = lin(f.dot(dir), u.dot(dir), 0.0, l);
+    let (h_lo, h_hi) = lin(f.dot(n), u.dot(n), -r, r);
+    let mut best = f64::INFINITY;
+    let (lo, hi) = (s_lo.max(h_lo), s_hi.min(h_hi));
+    if hi >= lo.max(0.0) {
+        best = best.min(lo.max(0.0));
+    }
+    for v in [a, b] {
+        let g = p - v;
+        let bq = g.dot(u);
+        let disc = bq * bq - (g.dot(g) - r * r);
+        if disc >= 0.0 {
+            let (t1, t2) = (-bq - disc.sqrt(), -bq + disc.sqrt());
+            if t2 >= t1.max(0.0) {
+                best = best.min(t1.max(0.0));
+            }
+        }
+    }
+    best.is_finite().then_some(best)
+}
+
+/// First `t` within `d` at which Utak's disk of radius `r` touches the boundary of any
+/// Cartesian obstacle (objects other than `skip`, the verge). With `r = 0`, the first
+/// boundary crossing of his point.
+fn disk_contact(t: &Tabletop, p: P2, u: P2, d: f64, r: f64, skip: Option<usize>) -> Option<f64> {
+    let mut rings: Vec<&[P2]> = vec![t.verge()];
+    for (k, b) in t.bodies().iter().enumerate() {
+        if Some(k) != skip {
+            rings.push(b.current());
+        }
+    }
+    let mut best = f64::INFINITY;
+    for ring in rings {
+        let n = ring.len();
+        for k in 0..n {
+            if let Some(s) = disk_segment(p, u, r, ring[k], ring[(k + 1) % n]) {
+                best = best.min(s);
+            }
+        }
+    }
+    (best <= d).then_some(best)
+}
+
+/// Distance from `p` to the nearest Cartesian obstacle (0 inside one).
+fn obstacle_distance(t: &Tabletop, p: P2, skip: Option<usize>) -> f64 {
+    let seg = |ring: &[P2]| {
+        let n = ring.len();
+        (0..n).map(|k| utak_tabletop::geom::point_segment_distance(p, ring[k], ring[(k + 1) % n])).fold(f64::INFINITY, f64::min)
+    };
+    let mut best = if inside(t.verge(), p) { seg(t.verge()) } else { 0.0 };
+    for (k, b) in t.bodies().iter().enumerate() {
+        if Some(k) != skip {
+            best = best.min(if inside(b.current(), p) { 0.0 } else { seg(b.current()) });
+        }
+    }
+    best
+}
+
+/// The achieved amount for a contact at `t` (or none) of a motion of `d` with back-off `back`.
+fn achieved(d: f64, t: Option<f64>, back: f64) -> f64 {
+    match t {
+        Some(t) if t <= d => (t - back).max(0.0),
+        _ => d,
+    }
+}
+
+/// Assert that the implementation's achieved amount `got` for intended magnitude `d` is the
+/// oracle's, allowing the contact to move by the hit's tolerance window only.
+fn assert_achieved(what: &str, d: f64, hit: Option<Hit>, back: f64, got: f64, response: Response) {
+    let (lo, hi) = match hit {
+        None => (d, d),
+        Some(h) => (achieved(d, Some(h.t - h.early), back), achieved(d, Some(h.t + h.late), back)),
+    };
+    assert!(
+        got >= lo - 1e-9 && got <= hi + 1e-9,
+        "{what}: achieved {got}, oracle {lo}..{hi} (contact {hit:?}, intended {d}, response {response:?})"
+    );
+    match hit {
+        Some(h) if h.t + h.late < d - 1e-9 => assert_eq!(response, Response::Hit, "{what}: oracle contact at {}", h.t),
+        None => assert_eq!(response, Response::Ok, "{what}: oracle finds no contact"),
+        Some(h) if h.t - h.early > d + 1e-9 => assert_eq!(response, Response::Ok, "{what}"),
+        _ => {}
+    }
+}
+
+/// A random compass direction: a compass word a quarter of the time, else any angle.
+fn random_dir(rng: &mut Rng) -> f64 {
+    if rng.chance(0.25) {
+        rng.below(8) as f64 * std::f64::consts::FRAC_PI_4
+    } else {
+        rng.range(0.0, std::f64::consts::TAU)
+    }
+}
+
+/// A random world with Utak in a free square next to a movable object, so that a grasp is
+/// possible. `None` when the world has no movable object with a free neighbour.
+fn world_near_object(rng: &mut Rng, w: usize, h: usize, cfg: &Config) -> Option<Tabletop> {
+    let n = 3 + rng.below(5);
+    let (verge, objects): (Vec<P2>, Vec<ObjectSpec>) = random_world(rng, w, h, n);
+    let probe = build(verge.clone(), objects.clone(), w, h, free_point(rng, &verge, &objects, w, h), cfg.clone());
+    let occ = Occ::of(&probe);
+    let mut spots = Vec::new();
+    for j in 0..h as i64 {
+        for i in 0..w as i64 {
+            if occ.code(i, j) != 0 {
+                continue;
+            }
+            let near = utak_tabletop::actions::NEIGHBOURS.iter().any(|&(di, dj)| {
+                let c = occ.code(i + di, j + dj);
+                c >= 2 && probe.bodies()[c - 2].movable
+            });
+            if near {
+                spots.push((i, j));
+            }
+        }
+    }
+    if spots.is_empty() {
+        return None;
+    }
+    let (i, j) = spots[rng.below(spots.len())];
+    let p = P2::new(i as f64 + rng.range(0.05, 0.95), j as f64 + rng.range(0.05, 0.95));
+    Some(build(verge, objects, w, h, p, cfg.clone()))
+}
+
+/// Slides of free Utak in random worlds: achieved = first contact with the closed occupied
+/// squares (his own aside) minus epsilon, or the whole distance.
+#[test]
+fn slide_matches_grid_crossing_oracle() {
+    let mut rng = Rng::new(21);
+    let mut hits = 0;
+    let cases = 800 * deep();
+    for case in 0..cases {
+        let (w, h) = (14 + rng.below(12), 14 + rng.below(12));
+        let n = 2 + rng.below(6);
+        let (verge, objects) = random_world(&mut rng, w, h, n);
+        let p = free_point(&mut rng, &verge, &objects, w, h);
+        let mut t = build(verge, objects, w, h, p, Config::default());
+        for step in 0..6 {
+            let occ = Occ::of(&t);
+            let d = rng.range(-12.0, 12.0);
+            let dir = random_dir(&mut rng);
+            let u = direction(dir) * d.signum();
+            let p = t.utak();
+            let own = (p.x.floor() as i64, p.y.floor() as i64);
+            let hit = point_contact(p, u, d.abs() + 1e-6, own, &|i, j| occ.code(i, j) != 0);
+            let r = t.slide(d, dir).unwrap();
+            hits += (r.response == Response::Hit) as usize;
+            assert_achieved(&format!("case {case} step {step}: slide({d}, {dir}) from {p:?}"), d.abs(), hit, 0.01, r.achieved.abs(), r.response);
+            let moved = t.utak() - p;
+            assert!((moved - u * r.achieved.abs()).norm() < 1e-9, "case {case}: Utak moved {moved:?}");
+        }
+    }
+    // The random worlds must exercise contacts, not only free runs.
+    assert!(hits > cases, "only {hits} of {} slides hit something", cases * 6);
+}
+
+/// Pushto and turn of held objects (concave ones included) in random worlds, in the digital
+/// mode: the object's first contact with the open interiors of the occupied squares, and
+/// Utak's own point contact, against the event oracle.
+#[test]
+fn pushto_and_turn_match_event_oracle_digital() {
+    run_held_motions(Mode::Digital, 31, 500 * deep());
+}
+
+/// The same in the exact mode: contacts with the Cartesian polygons of the other objects and
+/// the outside of the verge; Utak is a disk of diameter `min_gap`.
+#[test]
+fn pushto_and_turn_match_event_oracle_exact() {
+    run_held_motions(Mode::Exact, 32, 300 * deep());
+}
+
+fn run_held_motions(mode: Mode, seed: u64, cases: usize) {
+    let mut rng = Rng::new(seed);
+    let cfg = Config { mode, ..Config::default() };
+    let (mut pushes, mut turns, mut hits, mut done) = (0, 0, 0, 0);
+    for case in 0..cases {
+        let (w, h) = (16 + rng.below(10), 16 + rng.below(10));
+        let Some(mut t) = world_near_object(&mut rng, w, h, &cfg) else { continue };
+        let g = t.hold(Grasp::Any).unwrap();
+        assert_eq!(g.response, Response::Ok, "case {case}: a movable object is adjacent");
+        let k = t.holding().unwrap();
+        done += 1;
+        for step in 0..8 {
+            let what = format!("case {case} step {step} ({})", mode.name());
+            let p = t.utak();
+            let r_gap = 0.5 * cfg.min_gap;
+            if mode == Mode::Exact && obstacle_distance(&t, p, Some(k)) <= r_gap + 1e-6 {
+                // The implementation shrinks Utak's disk toward a piece he already touches;
+                // the oracle does not model that, so such a start is not compared.
+                break;
+            }
+            if rng.chance(0.5) {
+                let d = rng.range(-6.0, 6.0);
+                let dir = random_dir(&mut rng);
+                let u = direction(dir) * d.signum();
+                let dd = d.abs() + 1e-6;
+                let m = Motion::Translate(u);
+                let (obj, pt) = if mode == Mode::Exact {
+                    let pt = disk_contact(&t, p, u, dd, r_gap, Some(k)).map(|s| Hit { t: s, late: 1e-9, early: 1e-9 });
+                    (body_contact_exact(&t, k, m, dd), pt)
+                } else {
+                    let occ = Occ::of(&t);
+                    let own = (p.x.floor() as i64, p.y.floor() as i64);
+                    let pt = point_contact(p, u, dd, own, &|i, j| {
+                        let c = occ.code(i, j);
+                        c != 0 && c != k + 2
+                    });
+                    (body_contact_digital(&t, &occ, k, m, dd), pt)
+                };
+                let hit = earlier(obj, pt);
+                let before = t.bodies()[k].current().to_vec();
+                let r = t.pushto(d, dir).unwrap();
+                pushes += 1;
+                hits += (r.response == Response::Hit) as usize;
+                assert_achieved(&format!("{what}: pushto({d}, {dir})"), d.abs(), hit, cfg.epsilon, r.achieved.abs(), r.response);
+                let v = u * r.achieved.abs();
+                for (a, b) in before.iter().zip(t.bodies()[k].current()) {
+                    assert!((*b - *a - v).norm() < 1e-9, "{what}: object did not move rigidly with Utak");
+                }
+            } else {
+                let phi = rng.range(-std::f64::consts::PI, std::f64::consts::PI);
+                let m = Motion::Rotate(p, phi >= 0.0);
+                let hit = if mode == Mode::Exact {
+                    body_contact_exact(&t, k, m, phi.abs())
+                } else {
+                    let occ = Occ::of(&t);
+                    body_contact_digital(&t, &occ, k, m, phi.abs())
+                };
+                let r_max = t.bodies()[k].current().iter().map(|&v| (v - p).norm()).fold(0.0, f64::max);
+                let h0 = t.heading();
+                let r = t.turn(phi).unwrap();
+                turns += 1;
+                hits += (r.response == Response::Hit) as usize;
+                assert_achieved(&format!("{what}: turn({phi})"), phi.abs(), hit, cfg.epsilon / r_max, r.achieved.abs(), r.response);
+                let dh = (t.heading() - h0 - r.achieved).rem_euclid(std::f64::consts::TAU);
+                assert!(dh < 1e-9 || dh > std::f64::consts::TAU - 1e-9, "{what}: heading turned with the object");
+                assert!((t.utak() - p).norm() == 0.0, "{what}: Utak is the pivot");
+            }
+            if mode == Mode::Digital {
+                t.check_invariants().unwrap_or_else(|e| panic!("{what}: {e}"));
+            }
+        }
+    }
+    assert!(done > cases / 2, "only {done} of {cases} worlds had a graspable object");
+    assert!(hits > (pushes + turns) / 5, "only {hits} of {pushes} pushes and {turns} turns hit something");
+}
+
+/// Slides in the exact mode: Utak's disk (diameter `min_gap`) against the Cartesian polygons.
+#[test]
+fn exact_slide_matches_disk_oracle() {
+    let mut rng = Rng::new(41);
+    let cfg = Config { mode: Mode::Exact, ..Config::default() };
+    let r_gap = 0.5 * cfg.min_gap;
+    let mut compared = 0;
+    for case in 0..400 * deep() {
+        let (w, h) = (14 + rng.below(12), 14 + rng.below(12));
+        let n = 2 + rng.below(6);
+        let (verge, objects) = random_world(&mut rng, w, h, n);
+        let p = free_point(&mut rng, &verge, &objects, w, h);
+        let mut t = build(verge, objects, w, h, p, cfg.clone());
+        for step in 0..6 {
+            let p = t.utak();
+            if obstacle_distance(&t, p, None) <= r_gap + 1e-6 {
+                break;
+            }
+            let d = rng.range(-12.0, 12.0);
+            let dir = random_dir(&mut rng);
+            let u = direction(dir) * d.signum();
+            let hit = disk_contact(&t, p, u, d.abs() + 1e-6, r_gap, None).map(|s| Hit { t: s, late: 1e-9, early: 1e-9 });
+            let r = t.slide(d, dir).unwrap();
+            compared += 1;
+            assert_achieved(&format!("case {case} step {step}: exact slide({d}, {dir}) from {p:?}"), d.abs(), hit, cfg.epsilon, r.achieved.abs(), r.response);
+        }
+    }
+    assert!(compared > 1000 * deep());
+}
+
+/// The focus method (cure 2): its contact is never beyond the exact point contact with the
+/// Cartesian shapes, and where it stops Utak is within one last-level cell diagonal
+/// (`sqrt 2 * 2^-levels`) of an obstacle.
+#[test]
+fn focus_contact_is_before_exact_and_near_an_obstacle() {
+    let mut rng = Rng::new(51);
+    let mut found = 0;
+    for case in 0..400 * deep() {
+        let levels = 3 + rng.below(6) as u32;
+        let cfg = Config { mode: Mode::Focus, focus_levels: levels, ..Config::default() };
+        let (w, h) = (14 + rng.below(12), 14 + rng.below(12));
+        let n = 2 + rng.below(6);
+        let (verge, objects) = random_world(&mut rng, w, h, n);
+        let p = free_point(&mut rng, &verge, &objects, w, h);
+        let t = build(verge, objects, w, h, p, cfg);
+        for _ in 0..4 {
+            let d = rng.range(0.5, 15.0);
+            let u = direction(random_dir(&mut rng));
+            let exact = disk_contact(&t, p, u, d, 0.0, None);
+            let focus = t.focus_contact(p, u, d, None);
+            let cell = 0.5f64.powi(levels as i32);
+            match (focus, exact) {
+                (Some(f), e) => {
+                    found += 1;
+                    if let Some(e) = e {
+                        assert!(f <= e + 1e-9, "case {case}: focus {f} beyond the exact contact {e}");
+                    }
+                    let dist = obstacle_distance(&t, p + u * f, None);
+                    assert!(
+                        dist <= std::f64::consts::SQRT_2 * cell + 1e-9,
+                        "case {case}: at the focus contact {f} Utak is {dist} from every obstacle (cell {cell})"
+                    );
+                }
+                (None, Some(e)) => panic!("case {case}: no focus contact, exact contact at {e} from {p:?} along {u:?}"),
+                (None, None) => {}
+            }
+        }
+    }
+    assert!(found > 100);
+}
+
+/// The event oracle itself against plain sampling: where fine sampling first finds an
+/// overlap, the oracle's contact is no later (sampling can only be late), and it is no
+/// earlier than the sampling's last overlap-free instant before it.
+#[test]
+fn event_oracle_agrees_with_sampling() {
+    let mut rng = Rng::new(61);
+    let (mut checked, mut close) = (0, 0);
+    for _ in 0..400 * deep() {
+        let shape = {
+            let s = rng.range(1.0, 3.0);
+            random_shape(&mut rng, s)
+        };
+        let poly = place(&shape, rng.range(0.0, 6.3), P2::new(10.0, 10.0));
+        let m = if rng.chance(0.5) {
+            Motion::Translate(direction(rng.range(0.0, 6.3)))
+        } else {
+            Motion::Rotate(P2::new(10.0 + rng.range(-2.0, 2.0), 10.0 + rng.range(-2.0, 2.0)), rng.chance(0.5))
+        };
+        let tmax = match m {
+            Motion::Translate(_) => 12.0,
+            Motion::Rotate(..) => std::f64::consts::PI,
+        };
+        // The obstacle goes where the motion is likely to meet it: ahead of a translation,
+        // within reach of a rotation.
+        let at = match m {
+            Motion::Translate(u) => P2::new(10.0, 10.0) + u * rng.range(3.0, 9.0) + P2::new(-u.y, u.x) * rng.range(-2.5, 2.5),
+            Motion::Rotate(c, _) => c + direction(rng.range(0.0, 6.3)) * rng.range(1.0, 5.0),
+        };
+        let obstacle = {
+            let s = rng.range(0.5, 2.0);
+            let sh = random_shape(&mut rng, s);
+            place(&sh, rng.range(0.0, 6.3), at)
+        };
+        if interiors_overlap_generic(&poly, &obstacle) {
+            continue;
+        }
+        let oracle = body_contact(&poly, m, Region::Inside(&obstacle), tmax).map(|h| h.t);
+        let n = 10000;
+        let sampled = (1..=n).map(|s| tmax * s as f64 / n as f64).find(|&s| interiors_overlap_generic(&m.pose(&poly, s), &obstacle));
+        if let Some(s) = sampled {
+            checked += 1;
+            let o = oracle.unwrap_or_else(|| panic!("sampling finds an overlap at {s}, the oracle none"));
+            assert!(o <= s + 1e-12, "oracle {o} later than a sampled overlap at {s}");
+            if s - o <= tmax / n as f64 + 1e-12 {
+                close += 1;
+            }
+        }
+    }
+    assert!(checked > 50);
+    // Sampling misses only windows shorter than its step; almost every contact agrees.
+    assert!(close * 100 >= checked * 95, "{close} of {checked} within one sampling step");
+}

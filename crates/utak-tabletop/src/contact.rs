@@ -19,20 +19,22 @@
 
 use crate::geom::{P2, TOL};
 
-/// The first `t > 0` at which point `p + t u` lies in the closed box `[x0, x1] x [y0, y1]`
-/// (grown by [`TOL`]), or `None`. A point that starts on the box's boundary and moves away
-/// never meets it.
+/// The first `t > 0` at which point `p + t u` lies in the closed box `[x0, x1] x [y0, y1]`,
+/// or `None`. A point that starts on the box's boundary and moves away never meets it.
+///
+/// The contact time is exact; [`TOL`] only decides the measure-zero cases that rounding
+/// blurs: a path through the very corner of a box, a path along its side, a start on it.
 ///
 /// ```
 /// use utak_tabletop::{contact::point_box, geom::P2};
 /// let t = point_box(P2::new(0.5, 0.5), P2::new(1.0, 0.0), [3.0, 0.0, 4.0, 1.0]).unwrap();
-/// assert!((t - 2.5).abs() < 1e-8);
+/// assert_eq!(t, 2.5);
 /// ```
 pub fn point_box(p: P2, u: P2, b: [f64; 4]) -> Option<f64> {
     let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
-    for (pc, uc, a, z) in [(p.x, u.x, b[0] - TOL, b[2] + TOL), (p.y, u.y, b[1] - TOL, b[3] + TOL)] {
+    for (pc, uc, a, z) in [(p.x, u.x, b[0], b[2]), (p.y, u.y, b[1], b[3])] {
         if uc == 0.0 {
-            if pc < a || pc > z {
+            if pc < a - TOL || pc > z + TOL {
                 return None;
             }
         } else {
@@ -42,9 +44,11 @@ pub fn point_box(p: P2, u: P2, b: [f64; 4]) -> Option<f64> {
             hi = hi.min(t2);
         }
     }
-    let t = lo.max(0.0);
-    // An interval that ends within TOL of the start is a start on the boundary moving away.
-    (hi >= t && hi > 2.0 * TOL).then_some(t)
+    // Slab intervals that miss each other by less than TOL meet at a corner.
+    if lo > hi + TOL || hi <= TOL {
+        return None;
+    }
+    Some(lo.max(0.0))
 }
 
 /// Project a convex piece on an axis.
@@ -107,18 +111,22 @@ pub fn translate(a: &[P2], b: &[P2], u: P2) -> Option<f64> {
         let (amin, amax) = project(a, n);
         let (bmin, bmax) = project(b, n);
         let s = n.dot(u);
-        // Need amax + t s > bmin + TOL and amin + t s < bmax - TOL.
+        // Gaps on either side of b along n (positive: separated). A gap within TOL of zero
+        // is a touch (rounding residue), so a piece flush against another can slide along it
+        // or move away; larger gaps give exact contact times.
+        let touch = |g: f64| if g > -TOL { g.max(0.0) } else { g };
+        let (g1, g2) = (touch(bmin - amax), touch(amin - bmax));
+        // Overlap on this axis: t s > g1 and -t s > g2.
         if s == 0.0 {
-            return amax > bmin + TOL && amin < bmax - TOL;
+            return g1 < 0.0 && g2 < 0.0;
         }
-        let t1 = (bmin + TOL - amax) / s;
-        let t2 = (bmax - TOL - amin) / s;
+        let (b1, b2) = (g1 / s, -g2 / s);
         if s > 0.0 {
-            lo = lo.max(t1);
-            hi = hi.min(t2);
+            lo = lo.max(b1);
+            hi = hi.min(b2);
         } else {
-            lo = lo.max(t2);
-            hi = hi.min(t1);
+            lo = lo.max(b2);
+            hi = hi.min(b1);
         }
         lo < hi
     };

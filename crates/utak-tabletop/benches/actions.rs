@@ -51,11 +51,28 @@ fn bench(c: &mut Criterion) {
             let mut k = 0u32;
             b.iter(|| {
                 k += 1;
-                black_box(t.slide(if k % 2 == 0 { 20.0 } else { -20.0 }, 0.7).unwrap())
+                black_box(t.slide(if k % 2 == 0 { 20.0 } else { -20.0 }, 3.7).unwrap())
+            })
+        });
+        let mut big_held = big.clone();
+        big_held.hold(Grasp::Any).unwrap();
+        c.bench_function(&format!("{}/pushto 2 (1024^2, 200 objects)", mode.name()), |b| {
+            let mut t = big_held.clone();
+            let mut k = 0u32;
+            b.iter(|| {
+                k += 1;
+                black_box(t.pushto(if k % 2 == 0 { 2.0 } else { -2.0 }, 1.2).unwrap())
+            })
+        });
+        c.bench_function(&format!("{}/turn 30 deg (1024^2, 200 objects)", mode.name()), |b| {
+            let mut t = big_held.clone();
+            let mut k = 0u32;
+            b.iter(|| {
+                k += 1;
+                black_box(t.turn(if k % 2 == 0 { 0.5236 } else { -0.5236 }).unwrap())
             })
         });
     }
-    let _ = P2::default();
 }
 
 criterion_group! {

@@ -28,20 +28,28 @@ impl SplitMix {
 }
 
 /// A `size x size` room with `count` objects (every fourth an L, the rest rectangles; every
-/// other one movable) placed without sharing squares, and Utak on a free square near the
-/// middle.
+/// other one movable) placed without sharing squares, and Utak on a free square in the
+/// middle with a movable L (the first object, "held") adjacent to his east, ready to grasp.
 ///
 /// ```
 /// let w = utak_tabletop::scenes::cluttered(256, 30, 7);
-/// let t = utak_tabletop::Tabletop::new(&w, Default::default()).unwrap();
+/// let mut t = utak_tabletop::Tabletop::new(&w, Default::default()).unwrap();
 /// assert_eq!(t.bodies().len(), 30);
+/// assert_eq!(t.hold(utak_tabletop::Grasp::Any).unwrap().response, utak_tabletop::Response::Ok);
 /// ```
 pub fn cluttered(size: usize, count: usize, seed: u64) -> WorldSpec {
     let mut rng = SplitMix(seed);
     let mut w = WorldSpec::room(size, size, P2::new(size as f64 / 2.0 + 0.5, size as f64 / 2.0 + 0.5));
     let mut taken: Vec<[f64; 4]> = vec![];
     let (cx, cy) = (size as f64 / 2.0, size as f64 / 2.0);
-    taken.push([cx - 3.0, cy - 3.0, cx + 4.0, cy + 4.0]);
+    taken.push([cx - 6.0, cy - 6.0, cx + 7.0, cy + 7.0]);
+    let l = [(1.0, 0.0), (4.0, 0.0), (4.0, 1.0), (2.0, 1.0), (2.0, 3.0), (1.0, 3.0)];
+    w.objects.push(ObjectSpec {
+        name: "held".into(),
+        colour: 'H',
+        movable: true,
+        polygon: l.iter().map(|&(x, y)| P2::new(cx + x, cy + y)).collect(),
+    });
     let mut k = 0;
     while w.objects.len() < count && k < count * 200 {
         k += 1;

@@ -3,7 +3,7 @@ use numpy::{PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use utak_tabletop::geom::P2;
-use utak_tabletop::world::{ObjectSpec, WorldSpec};
+use utak_tabletop::world::{ObjectSpec, WorldError, WorldSpec};
 use utak_tabletop::{ActionResult, Config, Grasp, Mode, Tabletop};
 
 /// A direction: radians clockwise from north, or a compass word.
@@ -103,6 +103,35 @@ fn points(v: Vec<(f64, f64)>) -> Vec<P2> {
     v.into_iter().map(|(x, y)| P2::new(x, y)).collect()
 }
 
+type ObjectTuple = (String, String, bool, Vec<(f64, f64)>);
+
+/// A world from the plain fields the Python layer passes; a colour that is not one letter is
+/// refused here (the core checks the rest).
+fn world_spec(
+    size: (usize, usize),
+    verge: Vec<(f64, f64)>,
+    objects: Vec<ObjectTuple>,
+    utak: (f64, f64),
+    heading: f64,
+) -> Result<WorldSpec, WorldError> {
+    let mut objs = Vec::with_capacity(objects.len());
+    for (name, colour, movable, polygon) in objects {
+        let mut cs = colour.chars();
+        let c = match (cs.next(), cs.next()) {
+            (Some(c), None) => c,
+            _ => {
+                return Err(WorldError {
+                    object: Some(name),
+                    field: "colour".into(),
+                    message: format!("{colour:?} must be one letter A-Z other than B"),
+                })
+            }
+        };
+        objs.push(ObjectSpec { name, colour: c, movable, polygon: points(polygon) });
+    }
+    Ok(WorldSpec { width: size.0, height: size.1, verge: points(verge), objects: objs, utak: P2::new(utak.0, utak.1), heading })
+}
+
 impl PyTabletop {
     fn result(&self, r: ActionResult) -> PyActionResult {
         PyActionResult { object: r.object.map(|k| self.inner.bodies()[k].name.clone()), inner: r }
@@ -122,7 +151,7 @@ impl PyTabletop {
     fn new(
         size: (usize, usize),
         verge: Vec<(f64, f64)>,
-        objects: Vec<(String, String, bool, Vec<(f64, f64)>)>,
+        objects: Vec<ObjectTuple>,
         utak: (f64, f64),
         heading: f64,
         mode: &str,
@@ -137,27 +166,8 @@ impl PyTabletop {
         if focus_levels > 30 {
             return Err(PyValueError::new_err(format!("focus_levels {focus_levels} must be at most 30")));
         }
-        let mut objs = Vec::with_capacity(objects.len());
-        for (name, colour, movable, polygon) in objects {
-            let mut cs = colour.chars();
-            let c = match (cs.next(), cs.next()) {
-                (Some(c), None) => c,
-                _ => {
-                    return Err(PyValueError::new_err(format!(
-                        "object {name:?}, field colour: {colour:?} must be one letter A-Z other than B"
-                    )))
-                }
-            };
-            objs.push(ObjectSpec { name, colour: c, movable, polygon: points(polygon) });
-        }
-        let spec = WorldSpec {
-            width: size.0,
-            height: size.1,
-            verge: points(verge),
-            objects: objs,
-            utak: P2::new(utak.0, utak.1),
-            heading,
-        };
+        let spec = world_spec(size, verge, objects, utak, heading)
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
         let cfg = Config { mode, epsilon, min_gap, strict_grasp, focus_levels };
         Tabletop::new(&spec, cfg).map(|inner| PyTabletop { inner }).map_err(err)
     }
@@ -379,21 +389,14 @@ impl PyTabletop {
 fn validate_world(
     size: (usize, usize),
     verge: Vec<(f64, f64)>,
-    objects: Vec<(String, String, bool, Vec<(f64, f64)>)>,
+    objects: Vec<ObjectTuple>,
     utak: (f64, f64),
     heading: f64,
 ) -> Option<(Option<String>, String, String)> {
-    let mut objs = Vec::with_capacity(objects.len());
-    for (name, colour, movable, polygon) in objects {
-        let mut cs = colour.chars();
-        let c = match (cs.next(), cs.next()) {
-            (Some(c), None) => c,
-            _ => return Some((Some(name), "colour".into(), format!("{colour:?} must be one letter A-Z other than B"))),
-        };
-        objs.push(ObjectSpec { name, colour: c, movable, polygon: points(polygon) });
-    }
-    let spec =
-        WorldSpec { width: size.0, height: size.1, verge: points(verge), objects: objs, utak: P2::new(utak.0, utak.1), heading };
+    let spec = match world_spec(size, verge, objects, utak, heading) {
+        Ok(spec) => spec,
+        Err(e) => return Some((e.object, e.field, e.message)),
+    };
     Tabletop::new(&spec, Config::default()).err().map(|e| (e.object, e.field, e.message))
 }
 

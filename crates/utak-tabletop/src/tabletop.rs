@@ -170,8 +170,12 @@ impl Tabletop {
     /// ```
     pub fn new(spec: &WorldSpec, cfg: Config) -> Result<Tabletop, WorldError> {
         let (w, h) = (spec.width, spec.height);
-        if w == 0 || h == 0 || w > 16384 || h > 16384 {
-            return Err(WorldError::new(None, "size", format!("{w} x {h}: each side must be 1..=16384")));
+        if w == 0 || h == 0 || w > 16384 || h > 16384 || w * h > 1 << 26 {
+            return Err(WorldError::new(
+                None,
+                "size",
+                format!("{w} x {h}: each side must be 1..=16384, and at most 2^26 squares in all"),
+            ));
         }
         if !(cfg.epsilon.is_finite() && cfg.epsilon > 0.0 && cfg.epsilon < 1.0) {
             return Err(WorldError::new(None, "epsilon", format!("{} must be in (0, 1)", cfg.epsilon)));

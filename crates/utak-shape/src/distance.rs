@@ -1,0 +1,127 @@
+//! The exact Euclidean distance and feature transform of a screen (Felzenszwalb and
+//! Huttenlocher's separable lower envelope of parabolas).
+//!
+//! For every cell, the squared distance between its centre and the centre of the nearest
+//! obstacle cell, and which cell that is (its *contact*). The screen is framed by one ring of
+//! verge cells (`i = -1`, `i = w`, `j = -1`, `j = h`), so every free cell has a contact.
+//! Ties go to the later site in scan order, so results are deterministic.
+
+use rayon::prelude::*;
+
+/// Distances and contacts of every cell of a `w x h` screen.
+///
+/// ```
+/// use utak_shape::distance::FeatureMap;
+/// // A 5 x 1 corridor: framed above and below, so every free cell is at distance 1.
+/// let fm = FeatureMap::new(&[false; 5], 5, 1);
+/// assert_eq!(fm.sqd[2], 1);
+/// let (ci, cj) = fm.contact(2);
+/// assert_eq!((ci, (cj - 0).abs()), (2, 1));
+/// ```
+#[derive(Clone, Debug)]
+pub struct FeatureMap {
+    /// Columns.
+    pub w: usize,
+    /// Rows.
+    pub h: usize,
+    /// Squared centre-to-centre distance to the nearest obstacle cell (0 on obstacles).
+    pub sqd: Vec<u32>,
+    feat: Vec<u32>,
+}
+
+impl FeatureMap {
+    /// The transform of a row-major obstacle mask.
+    pub fn new(blocked: &[bool], w: usize, h: usize) -> FeatureMap {
+        assert_eq!(blocked.len(), w * h, "mask must hold w * h cells");
+        let (pw, ph) = (w + 2, h + 2);
+        let obst = |x: usize, y: usize| x == 0 || y == 0 || x == pw - 1 || y == ph - 1 || blocked[(y - 1) * w + (x - 1)];
+        // Column pass: nearest obstacle row in the same column, by two sweeps.
+        let mut near = vec![0u32; pw * ph];
+        let mut last = vec![0u32; pw];
+        for y in 0..ph {
+            for x in 0..pw {
+                if obst(x, y) {
+                    last[x] = y as u32;
+                }
+                near[y * pw + x] = last[x];
+            }
+        }
+        let mut next = vec![(ph - 1) as u32; pw];
+        for y in (0..ph).rev() {
+            for x in 0..pw {
+                if obst(x, y) {
+                    next[x] = y as u32;
+                }
+                let up = near[y * pw + x];
+                if next[x] as usize - y < y - up as usize {
+                    near[y * pw + x] = next[x];
+                }
+            }
+        }
+        // Row pass on the inner rows: lower envelope of the parabolas (x - q)^2 + g(q)^2.
+        let mut sqd = vec![0u32; w * h];
+        let mut feat = vec![0u32; w * h];
+        sqd.par_chunks_mut(w.max(1)).zip(feat.par_chunks_mut(w.max(1))).enumerate().for_each(|(j, (sq, ft))| {
+            let y = j + 1;
+            let g = |q: usize| {
+                let d = y as i64 - near[y * pw + q] as i64;
+                (d * d) as f64
+            };
+            let mut v = vec![0usize; pw];
+            let mut z = vec![0f64; pw + 1];
+            let mut k = 0usize;
+            z[0] = f64::NEG_INFINITY;
+            z[1] = f64::INFINITY;
+            for q in 1..pw {
+                let fq = g(q) + (q * q) as f64;
+                loop {
+                    let p = v[k];
+                    let s = (fq - (g(p) + (p * p) as f64)) / (2.0 * (q as f64 - p as f64));
+                    if s <= z[k] && k > 0 {
+                        k -= 1;
+                        continue;
+                    }
+                    if s <= z[k] {
+                        // k == 0: the new parabola replaces the first.
+                        v[0] = q;
+                        z[1] = f64::INFINITY;
+                        break;
+                    }
+                    k += 1;
+                    v[k] = q;
+                    z[k] = s;
+                    z[k + 1] = f64::INFINITY;
+                    break;
+                }
+            }
+            k = 0;
+            for x in 1..pw - 1 {
+                while z[k + 1] < x as f64 {
+                    k += 1;
+                }
+                let p = v[k];
+                let dx = x as i64 - p as i64;
+                let gy = y as i64 - near[y * pw + p] as i64;
+                sq[x - 1] = (dx * dx + gy * gy) as u32;
+                ft[x - 1] = (near[y * pw + p] as usize * pw + p) as u32;
+            }
+        });
+        FeatureMap { w, h, sqd, feat }
+    }
+    /// The contact (nearest obstacle cell) of cell `idx`, in screen cells; `-1` and `w` / `h`
+    /// are the frame.
+    pub fn contact(&self, idx: usize) -> (i64, i64) {
+        let pw = self.w + 2;
+        let f = self.feat[idx] as usize;
+        ((f % pw) as i64 - 1, (f / pw) as i64 - 1)
+    }
+    /// Centre-to-centre distance to the nearest obstacle cell, in cells.
+    pub fn dist(&self, idx: usize) -> f64 {
+        (self.sqd[idx] as f64).sqrt()
+    }
+    /// A lower bound on the distance from any point of the cell to any obstacle cell's
+    /// square, in cells: the centre distance less two half-diagonals.
+    pub fn cell_clearance(&self, idx: usize) -> f64 {
+        (self.dist(idx) - std::f64::consts::SQRT_2).max(0.0)
+    }
+}

@@ -1,0 +1,263 @@
+//! Rope-tightening (V.3.2): pulling a path taut without changing the way it winds between the
+//! obstacles.
+//!
+//! Two methods, both of which only ever move the path across obstacle-free ground, so the
+//! result never crosses an obstacle and stays in the route's homotopy class:
+//!
+//! - [`tighten_exact`], on the Cartesian obstacles: repeatedly replace a bend `a b c` by the
+//!   shortest way from `a` to `c` that keeps on the same side every bit of material inside the
+//!   triangle `a b c` — the convex hull of that material seen from `b`'s side. Since the path
+//!   never enters material, material meets the triangle only through the side `ac`, so the
+//!   hull of the obstacle vertices within the triangle bounds all of it. At a fixed point every
+//!   bend wraps an obstacle vertex and no material lies across it: the path is locally
+//!   shortest, which in a homotopy class among polygons means shortest (the taut string).
+//! - [`relax_thesis`], on the screen: the thesis's relaxation. Where the radius of curvature
+//!   (from five neighbouring path points) has a local minimum, move the point one cell towards
+//!   the centre of curvature, keeping its path neighbours, unless an obstacle cell is in the
+//!   way; repeat until nothing moves. The result is a digital rope, as long as the shortest
+//!   8-connected path of its class at best.
+
+use crate::cartesian::{Obstacles, Ring};
+use utak_tabletop::geom::{orient, P2};
+
+fn polyline_length(p: &[P2]) -> f64 {
+    p.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
+}
+
+/// Pull a collision-free polyline taut among Cartesian obstacles, keeping its homotopy class.
+///
+/// ```
+/// use utak_shape::{cartesian::{Obstacles, Ring}, rope::tighten_exact, P2};
+/// let sq = Ring::new(vec![P2::new(2.0, 2.0), P2::new(4.0, 2.0), P2::new(4.0, 4.0), P2::new(2.0, 4.0)], false, 1);
+/// let obs = Obstacles::new(vec![sq]);
+/// // A slack path over the square's top is pulled onto its two top corners.
+/// let slack = [P2::new(0.0, 3.0), P2::new(1.0, 6.0), P2::new(5.0, 6.0), P2::new(6.0, 3.0)];
+/// let taut = tighten_exact(&slack, &obs);
+/// assert_eq!(taut, vec![P2::new(0.0, 3.0), P2::new(2.0, 4.0), P2::new(4.0, 4.0), P2::new(6.0, 3.0)]);
+/// ```
+pub fn tighten_exact(points: &[P2], obs: &Obstacles) -> Vec<P2> {
+    let mut p: Vec<P2> = Vec::with_capacity(points.len());
+    for &q in points {
+        if p.last() != Some(&q) {
+            p.push(q);
+        }
+    }
+    for _pass in 0..10_000 {
+        let mut changed = false;
+        let mut i = 1;
+        while i + 1 < p.len() {
+            match relax_bend(p[i - 1], p[i], p[i + 1], obs) {
+                None => i += 1,
+                Some(chain) => {
+                    changed = true;
+                    let k = chain.len();
+                    p.splice(i..i + 1, chain);
+                    // Drop repeated points the splice may have made.
+                    let mut m = i.saturating_sub(1);
+                    while m + 1 < p.len() && m <= i + k {
+                        if p[m] == p[m + 1] {
+                            p.remove(m + 1);
+                        } else {
+                            m += 1;
+                        }
+                    }
+                    i += k.max(1);
+                }
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    p
+}
+
+/// The bend `a b c` replaced by its taut chain (without `a` and `c`), or `None` if `b` is
+/// already taut.
+fn relax_bend(a: P2, b: P2, c: P2, obs: &Obstacles) -> Option<Vec<P2>> {
+    let area = orient(a, b, c);
+    let scale = (b - a).norm().max((c - b).norm()).max(1e-300);
+    if area.abs() <= 1e-12 * scale * scale {
+        return Some(vec![]);
+    }
+    let s = area.signum();
+    let ax = c - a;
+    let len = ax.norm();
+    if len == 0.0 {
+        return Some(vec![]);
+    }
+    let ux = ax * (1.0 / len);
+    let uy = P2::new(-ux.y, ux.x) * -s; // towards b
+    let local = |q: P2| P2::new((q - a).dot(ux), (q - a).dot(uy));
+    let centroid = (a + b + c) * (1.0 / 3.0);
+    let tol = 1e-12 * scale;
+    let inside_closed = |q: P2| s * orient(a, b, q) >= -tol && s * orient(b, c, q) >= -tol && s * orient(c, a, q) >= -tol;
+    let inside_open = |q: P2| s * orient(a, b, q) > tol && s * orient(b, c, q) > tol && s * orient(c, a, q) > tol;
+    let bb = utak_tabletop::geom::Aabb::of(&[a, b, c]);
+    let mut cand: Vec<(P2, P2)> = Vec::new();
+    for r in &obs.rings {
+        if !r.outside && !r.bbox.meets(bb) {
+            continue;
+        }
+        let n = r.pts.len();
+        for k in 0..n {
+            let v = r.pts[k];
+            if (v - a).norm() <= 1e-9 || (v - c).norm() <= 1e-9 || !inside_closed(v) {
+                continue;
+            }
+            if inside_open(v) || enters(r, k, v, centroid, &inside_open) {
+                let l = local(v);
+                if l.y > 1e-12 * scale {
+                    cand.push((l, v));
+                }
+            }
+        }
+    }
+    if cand.is_empty() {
+        return Some(vec![]);
+    }
+    let mut pts: Vec<(P2, P2)> = vec![(P2::new(0.0, 0.0), a), (P2::new(len, 0.0), c)];
+    pts.extend(cand);
+    let chain = upper_chain(&mut pts, a, c);
+    if chain.len() == 1 && chain[0] == b {
+        return None;
+    }
+    let old = (b - a).norm() + (c - b).norm();
+    let mut new = 0.0;
+    let mut prev = a;
+    for &q in chain.iter().chain(std::iter::once(&c)) {
+        new += (q - prev).norm();
+        prev = q;
+    }
+    if new >= old - 1e-12 * old {
+        return None;
+    }
+    Some(chain)
+}
+
+/// Whether the material of ring `r` at its vertex `k` (on the triangle's boundary) reaches into
+/// the triangle: one of its edges points inside, or the side towards the centroid is material.
+fn enters(r: &Ring, k: usize, v: P2, centroid: P2, inside_open: &dyn Fn(P2) -> bool) -> bool {
+    let n = r.pts.len();
+    let delta: f64 = 1e-6;
+    for w in [r.pts[(k + n - 1) % n], r.pts[(k + 1) % n]] {
+        let d = w - v;
+        let l = d.norm();
+        if l > 0.0 && inside_open(v + d * (delta.min(0.5 * l) / l)) {
+            return true;
+        }
+    }
+    let d = centroid - v;
+    let l = d.norm();
+    l > 0.0 && r.in_material(v + d * (delta.min(0.5 * l) / l))
+}
+
+/// The hull chain from point 0 (`a`, at the local origin) to point 1 (`c`, on the local
+/// x-axis) over the side of positive y, without its ends.
+fn upper_chain(pts: &mut [(P2, P2)], a: P2, c: P2) -> Vec<P2> {
+    pts.sort_by(|p, q| p.0.x.total_cmp(&q.0.x).then(p.0.y.total_cmp(&q.0.y)));
+    let cross = |o: P2, a: P2, b: P2| (a - o).cross(b - o);
+    // Andrew's monotone chain, full hull, counter-clockwise.
+    let mut hull: Vec<(P2, P2)> = Vec::new();
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &(P2, P2)>> = if pass == 0 { Box::new(pts.iter()) } else { Box::new(pts.iter().rev()) };
+        for &q in iter {
+            while hull.len() >= start + 2 && cross(hull[hull.len() - 2].0, hull[hull.len() - 1].0, q.0) <= 0.0 {
+                hull.pop();
+            }
+            hull.push(q);
+        }
+        hull.pop();
+    }
+    let ia = hull.iter().position(|q| q.1 == a);
+    let ic = hull.iter().position(|q| q.1 == c);
+    let (Some(ia), Some(ic)) = (ia, ic) else { return vec![] };
+    // Counter-clockwise from c round the top back to a; reversed, that is a -> c.
+    let n = hull.len();
+    let mut out = Vec::new();
+    let mut k = (ic + 1) % n;
+    while k != ia {
+        out.push(hull[k].1);
+        k = (k + 1) % n;
+    }
+    out.reverse();
+    out
+}
+
+/// The thesis's relaxation of an 8-connected cell chain (V.3.2); `allowed(i, j)` says which
+/// cells the rope may occupy. Steps between diagonal cells need one free orthogonal cell.
+///
+/// ```
+/// use utak_shape::rope::relax_thesis;
+/// // A detour through (2, 3) in an empty room relaxes to a straight row.
+/// let chain = vec![(0, 0), (1, 1), (2, 2), (3, 1), (4, 0)];
+/// let out = relax_thesis(&chain, &|_, _| true);
+/// assert!(out.len() <= 5 && out.iter().all(|c| c.1 <= 1));
+/// ```
+pub fn relax_thesis(chain: &[(i64, i64)], allowed: &dyn Fn(i64, i64) -> bool) -> Vec<(i64, i64)> {
+    let mut p: Vec<(i64, i64)> = chain.to_vec();
+    p.dedup();
+    let step_ok = |a: (i64, i64), b: (i64, i64)| {
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        if dx.abs() > 1 || dy.abs() > 1 {
+            return false;
+        }
+        dx == 0 || dy == 0 || allowed(a.0 + dx, a.1) || allowed(a.0, a.1 + dy)
+    };
+    let dist = |a: (i64, i64), b: (i64, i64)| (((a.0 - b.0).pow(2) + (a.1 - b.1).pow(2)) as f64).sqrt();
+    for _ in 0..100_000 {
+        let n = p.len();
+        if n < 3 {
+            break;
+        }
+        let at = |k: isize| p[k.clamp(0, n as isize - 1) as usize];
+        let radius: Vec<f64> = (0..n as isize)
+            .map(|i| {
+                let (a, b, c) = (at(i - 2), at(i), at(i + 2));
+                let cr = ((b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)) as f64;
+                if cr == 0.0 || i == 0 || i == n as isize - 1 {
+                    f64::INFINITY
+                } else {
+                    dist(a, b) * dist(b, c) * dist(c, a) / (2.0 * cr.abs())
+                }
+            })
+            .collect();
+        let mut moved = false;
+        let mut i = 1;
+        while i + 1 < p.len() {
+            let (a, b, c) = (p[i - 1], p[i], p[i + 1]);
+            if step_ok(a, c) || a == c {
+                p.remove(i);
+                moved = true;
+                continue;
+            }
+            let r = radius.get(i).copied().unwrap_or(f64::INFINITY);
+            let rl = radius.get(i - 1).copied().unwrap_or(f64::INFINITY);
+            let rr = radius.get(i + 1).copied().unwrap_or(f64::INFINITY);
+            if r.is_finite() && r <= rl && r <= rr {
+                let (a2, c2) = (p[i.saturating_sub(2)], p[(i + 2).min(p.len() - 1)]);
+                let mx = (a2.0 + c2.0) as f64 / 2.0 - b.0 as f64;
+                let my = (a2.1 + c2.1) as f64 / 2.0 - b.1 as f64;
+                let sg = |v: f64| if v > 0.25 { 1 } else if v < -0.25 { -1 } else { 0 };
+                let nb = (b.0 + sg(mx), b.1 + sg(my));
+                if nb != b && allowed(nb.0, nb.1) && step_ok(a, nb) && step_ok(nb, c) && dist(a, nb) + dist(nb, c) < dist(a, b) + dist(b, c) - 1e-12 {
+                    p[i] = nb;
+                    moved = true;
+                    i += 2;
+                    continue;
+                }
+            }
+            i += 1;
+        }
+        if !moved {
+            break;
+        }
+    }
+    p
+}
+
+/// Length of a polyline.
+pub fn length(points: &[P2]) -> f64 {
+    polyline_length(points)
+}

@@ -1,0 +1,120 @@
+//! What SHAPE needs from a skeleton of free space (V.2), and a stand-in built from the
+//! feature transform until the SKEL-3 skeleton of `utak-skeleton` is adopted.
+//!
+//! Path-finding uses three things: the quench (height) of every cell, to climb fall-lines;
+//! which cells are skeletal, to search; and the contact cells of a cell, to tell the objects
+//! on its left and right. [`Skeletal`] asks exactly that, so any skeleton can drive SHAPE.
+//!
+//! [`FeatureSkeleton`] marks a free cell skeletal when a 4-neighbour's contact is not
+//! neighbourly to its own (the SKEL-3 idea of V.2.4 applied to exact Euclidean contacts): the
+//! two contacts are more than one diagonal apart and either lie on different objects or
+//! subtend a wide angle (`jump >= ridge_ratio * height`, which drops the spurs of digitised
+//! slanted edges, V.2.7). Both cells of such a pair are marked, so the skeleton is a band up to
+//! two cells wide that stays connected across every ridge.
+
+use crate::distance::FeatureMap;
+use crate::screen::Screen;
+
+/// A skeleton of the free cells of a screen, as SHAPE uses it.
+pub trait Skeletal: Sync {
+    /// Screen size `(w, h)`.
+    fn dims(&self) -> (usize, usize);
+    /// The quench function (height) of a free cell, in cells; 0 on obstacles.
+    fn quench(&self, idx: usize) -> f64;
+    /// Whether a cell is on the skeleton.
+    fn is_skeletal(&self, idx: usize) -> bool;
+    /// Push the contact cells of a cell (screen coordinates; off the screen is the frame).
+    fn contacts(&self, idx: usize, out: &mut Vec<(i64, i64)>);
+}
+
+/// The stand-in skeleton from contact discontinuities (see the module notes).
+///
+/// ```
+/// use utak_shape::{screen::{Screen, Window}, skeletal::{FeatureSkeleton, Skeletal}};
+/// let scr = Screen::from_polygons(&[], Window::bounds(0.0, 0.0, 9.0, 5.0, 1.0)).unwrap();
+/// let sk = FeatureSkeleton::new(&scr, 0.35);
+/// assert!(sk.is_skeletal(scr.index(4, 2)));      // the ridge along the room's middle
+/// assert!(!sk.is_skeletal(scr.index(4, 0)));
+/// ```
+#[derive(Clone, Debug)]
+pub struct FeatureSkeleton {
+    /// The feature transform it was built from.
+    pub fm: FeatureMap,
+    skel: Vec<bool>,
+}
+
+impl FeatureSkeleton {
+    /// Build from a screen; `ridge_ratio` (0.35 is a good default) trades spurs for reach.
+    pub fn new(scr: &Screen, ridge_ratio: f64) -> FeatureSkeleton {
+        let fm = FeatureMap::new(&scr.blocked(), scr.width(), scr.height());
+        FeatureSkeleton::from_features(scr, fm, ridge_ratio)
+    }
+    /// Build from an existing feature transform of `scr`.
+    pub fn from_features(scr: &Screen, fm: FeatureMap, ridge_ratio: f64) -> FeatureSkeleton {
+        let (w, h) = (fm.w, fm.h);
+        let mut skel = vec![false; w * h];
+        let label = |c: (i64, i64)| scr.labels_at(c.0, c.1).first().copied().unwrap_or(0);
+        for j in 0..h {
+            for i in 0..w {
+                let a = j * w + i;
+                if fm.sqd[a] == 0 {
+                    continue;
+                }
+                for (ni, nj) in [(i + 1, j), (i, j + 1)] {
+                    if ni >= w || nj >= h {
+                        continue;
+                    }
+                    let b = nj * w + ni;
+                    if fm.sqd[b] == 0 {
+                        continue;
+                    }
+                    let (ca, cb) = (fm.contact(a), fm.contact(b));
+                    let (dx, dy) = (ca.0 - cb.0, ca.1 - cb.1);
+                    let jump2 = (dx * dx + dy * dy) as f64;
+                    if jump2 <= 2.0 {
+                        continue;
+                    }
+                    let height2 = fm.sqd[a].min(fm.sqd[b]) as f64;
+                    if label(ca) != label(cb) || jump2 >= ridge_ratio * ridge_ratio * height2 {
+                        skel[a] = true;
+                        skel[b] = true;
+                    }
+                }
+            }
+        }
+        FeatureSkeleton { fm, skel }
+    }
+    /// The skeletal mask, row-major.
+    pub fn mask(&self) -> &[bool] {
+        &self.skel
+    }
+}
+
+impl Skeletal for FeatureSkeleton {
+    fn dims(&self) -> (usize, usize) {
+        (self.fm.w, self.fm.h)
+    }
+    fn quench(&self, idx: usize) -> f64 {
+        self.fm.dist(idx)
+    }
+    fn is_skeletal(&self, idx: usize) -> bool {
+        self.skel[idx]
+    }
+    fn contacts(&self, idx: usize, out: &mut Vec<(i64, i64)>) {
+        let (w, h) = (self.fm.w as i64, self.fm.h as i64);
+        let (i, j) = ((idx % self.fm.w) as i64, (idx / self.fm.w) as i64);
+        // A band cell's own contact is on one side; its neighbours' reach the other.
+        for (di, dj) in [(0, 0), (1, 0), (-1, 0), (0, 1), (0, -1)] {
+            let (a, b) = (i + di, j + dj);
+            if a >= 0 && b >= 0 && a < w && b < h {
+                let k = (b * w + a) as usize;
+                if self.fm.sqd[k] > 0 {
+                    let c = self.fm.contact(k);
+                    if !out.contains(&c) {
+                        out.push(c);
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,1 +1,298 @@
 //! Integration tests: thesis_cases.
+//!
+//! Regression tests named after the case they pin, each with a sketch (north up, `*` Utak,
+//! letters objects). Expected values are worked out by hand from SPEC §2 and the thesis.
+
+use crate::digital_oracle::{build, room, shapes};
+use utak_tabletop::geom::P2;
+use utak_tabletop::world::ObjectSpec;
+use utak_tabletop::{Config, Grasp, Mode, Response, Tabletop};
+
+fn obj(name: &str, colour: char, movable: bool, pts: &[(f64, f64)]) -> ObjectSpec {
+    ObjectSpec { name: name.into(), colour, movable, polygon: pts.iter().map(|&(x, y)| P2::new(x, y)).collect() }
+}
+
+fn unit(name: &str, colour: char, movable: bool, i: f64, j: f64) -> ObjectSpec {
+    obj(name, colour, movable, &[(i, j), (i + 1.0, j), (i + 1.0, j + 1.0), (i, j + 1.0)])
+}
+
+fn shifted(shape: &[P2], dx: f64, dy: f64) -> Vec<(f64, f64)> {
+    shape.iter().map(|p| (p.x + dx, p.y + dy)).collect()
+}
+
+/// Figure III.11: Utak grasps the narrow end of a 1 x 14 stick; a one-square obstacle lies
+/// beside the stick's far part, about 13 from Utak. A clockwise turn of 15 degrees:
+/// `thesis1979` tests positions every 10 degrees, finds both the 10 and the 15 degree
+/// positions clear, and jumps over the obstacle; the exact `digital` turn stops at once,
+/// because the stick's east edge lies along the obstacle's west side and its far part swings
+/// straight into it.
+///
+/// ```text
+///   row 19   S .        S: the stick, squares (20, 6..19)
+///   row 18   S B        B: the obstacle, square (21, 18), 13.04 from Utak
+///   ...      S .
+///   row 6    S .
+///   row 5    * .        *: Utak at (20.5, 5.5), holding the stick's south end
+/// ```
+fn stick_world(mode: Mode, utak_x: f64, obstacle: (f64, f64)) -> Tabletop {
+    let stick = obj("stick", 'S', true, &shifted(&shapes::stick(), 20.0, 6.0));
+    let block = unit("block", 'K', false, obstacle.0, obstacle.1);
+    let mut t = build(room(40, 40), vec![stick, block], 40, 40, P2::new(utak_x, 5.5), Config { mode, ..Config::default() });
+    let g = t.hold(Grasp::Direction(0.0)).unwrap();
+    assert_eq!(g.response, Response::Ok, "Utak grasps the stick's narrow end");
+    t
+}
+
+#[test]
+fn figure_iii_11_stick_thesis1979_jumps_over_the_obstacle() {
+    let mut t = stick_world(Mode::Thesis1979, 20.5, (21.0, 18.0));
+    let r = t.turn(15f64.to_radians()).unwrap();
+    assert_eq!(r.response, Response::Ok, "the 10-degree test positions miss the obstacle");
+    assert!((r.achieved - 15f64.to_radians()).abs() < 1e-12);
+    t.check_invariants().unwrap();
+}
+
+#[test]
+fn figure_iii_11_stick_digital_stops_before_the_obstacle() {
+    let mut t = stick_world(Mode::Digital, 20.5, (21.0, 18.0));
+    let r = t.turn(15f64.to_radians()).unwrap();
+    assert_eq!(r.response, Response::Hit);
+    // The stick's east edge runs along the obstacle's west side: contact at 0, no turn.
+    assert!(r.achieved.abs() < 1e-9, "achieved {}", r.achieved);
+    // The exact-mode turn (Cartesian contacts) stops there too.
+    let mut e = stick_world(Mode::Exact, 20.5, (21.0, 18.0));
+    let r = e.turn(15f64.to_radians()).unwrap();
+    assert_eq!(r.response, Response::Hit);
+    assert!(r.achieved < 1e-3, "exact achieved {}", r.achieved);
+}
+
+/// The same stick with Utak at x = 20.8 and the obstacle at square (21, 20), corner to
+/// corner with the stick's tip: the `digital` turn halts after a small angle, `thesis1979`
+/// again turns the full 15 degrees through the obstacle.
+///
+/// ```text
+///   row 20   . B      B's SW corner Q = (21, 20) touches the stick's NE corner
+///   row 19   S .
+///    ...     S .
+///   row 5    * .      Utak at (20.8, 5.5)
+/// ```
+///
+/// Relative to Utak, Q = (0.2, 14.5) and the stick's top edge is y' = 14.5 in its own frame.
+/// Turned clockwise by psi, Q has stick coordinates (0.2 cos psi - 14.5 sin psi,
+/// 0.2 sin psi + 14.5 cos psi): it falls under the top edge (enters the stick) when
+/// 0.2 sin psi = 14.5 (1 - cos psi), i.e. psi = 2 atan(0.2 / 14.5) (formula (D) of III.1.1).
+/// Achieved = psi - epsilon / r_max, r_max = |(-0.8, 14.5)| the NW corner's radius.
+#[test]
+fn figure_iii_11_stick_digital_halts_after_a_small_turn() {
+    let mut d = stick_world(Mode::Digital, 20.8, (21.0, 20.0));
+    let r = d.turn(15f64.to_radians()).unwrap();
+    assert_eq!(r.response, Response::Hit);
+    let psi = 2.0 * (0.2f64 / 14.5).atan();
+    let r_max = (0.8f64 * 0.8 + 14.5 * 14.5).sqrt();
+    let want = psi - 0.01 / r_max;
+    assert!((r.achieved - want).abs() < 1e-8, "digital achieved {} rad, want {want}", r.achieved);
+    let mut t = stick_world(Mode::Thesis1979, 20.8, (21.0, 20.0));
+    let r79 = t.turn(15f64.to_radians()).unwrap();
+    assert_eq!(r79.response, Response::Ok);
+    assert!((r79.achieved - 15f64.to_radians()).abs() < 1e-12);
+}
+
+/// Figure III.12, the canal trap: an object with a canal of width 1.5. With the canal's
+/// west wall on the grid line x = 13, column 13 of the canal is free in the digital
+/// representation; Utak slides down it to the canal's head and grasps the object there.
+/// Pushed 0.25 east, the canal no longer holds a whole column: it closes over Utak. After
+/// LETGO he is trapped in his own square: no slide gets him beyond its borders.
+///
+/// ```text
+///  (b) canal open            (c) canal closed (object 0.25 east)
+///   AAA.AAA                   AAAAAAA
+///   AAA.AAA                   AAAAAAA
+///   AAA*AAA   <- canal head   AAA*AAA   <- Utak's square inside the object's
+///   AAAAAAA                   AAAAAAA
+/// ```
+fn canal_world(strict: bool) -> Tabletop {
+    // Outer 7 x 10 box with a canal x in [13, 14.5], y in [12, 20] opening north.
+    let canal = obj(
+        "canal",
+        'A',
+        true,
+        &[(10.0, 10.0), (17.0, 10.0), (17.0, 20.0), (14.5, 20.0), (14.5, 12.0), (13.0, 12.0), (13.0, 20.0), (10.0, 20.0)],
+    );
+    let cfg = Config { strict_grasp: strict, ..Config::default() };
+    build(room(30, 30), vec![canal], 30, 30, P2::new(13.5, 24.5), cfg)
+}
+
+#[test]
+fn figure_iii_12_canal_trap() {
+    let mut t = canal_world(false);
+    // (b) The canal is open: Utak slides south down it to its head (the bottom at y = 12).
+    let r = t.slide(20.0, std::f64::consts::PI).unwrap();
+    assert_eq!(r.response, Response::Hit);
+    assert!((t.utak().y - 12.01).abs() < 1e-9, "Utak at the canal head, epsilon above y = 12: {:?}", t.utak());
+    assert_eq!(t.utak_square(), (13, 12));
+    assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok);
+    // (c) Push the object 0.25 east: the canal x in [13.25, 14.75] holds no whole column.
+    let r = t.pushto(0.25, std::f64::consts::FRAC_PI_2).unwrap();
+    assert_eq!(r.response, Response::Ok);
+    assert_eq!(t.utak_square(), (13, 12));
+    assert_eq!(t.overlay(), b'A', "Utak's square is now inside the object's digital representation");
+    assert_eq!(t.object_at(13, 13), Some(0), "the canal has closed");
+    assert_eq!(t.letgo().response, Response::Ok);
+    t.check_invariants().unwrap();
+    // Trapped: in 16 directions, a slide of 5 halts inside his own square.
+    for k in 0..16 {
+        let dir = k as f64 * std::f64::consts::TAU / 16.0;
+        let mut s = t.clone();
+        let r = s.slide(5.0, dir).unwrap();
+        assert_eq!(r.response, Response::Hit, "direction {dir}");
+        assert!(r.achieved < std::f64::consts::SQRT_2, "direction {dir}: achieved {}", r.achieved);
+        assert_eq!(s.utak_square(), (13, 12), "direction {dir}: Utak got out");
+        // And a second slide from there gets no farther.
+        let r2 = s.slide(5.0, dir).unwrap();
+        assert!(r2.achieved < 1e-9, "direction {dir}: second slide achieved {}", r2.achieved);
+    }
+}
+
+/// The remedy of figure III.13: with `strict_grasp`, a grasp needs the 20 squares nearest
+/// Utak empty; at the canal head they are not, so the grasp is refused and nothing changes.
+#[test]
+fn figure_iii_13_strict_grasp_refuses_the_canal_head() {
+    let mut t = canal_world(true);
+    t.slide(20.0, std::f64::consts::PI).unwrap();
+    assert_eq!(t.utak_square(), (13, 12));
+    let f = t.fingerprint();
+    let r = t.hold(Grasp::Any).unwrap();
+    assert_eq!(r.response, Response::Nil);
+    assert_eq!(t.fingerprint(), f);
+    assert_eq!(t.holding(), None);
+    // Without the rule the same grasp succeeds (the trap's first step).
+    let mut loose = canal_world(false);
+    loose.slide(20.0, std::f64::consts::PI).unwrap();
+    assert_eq!(loose.hold(Grasp::Any).unwrap().response, Response::Ok);
+}
+
+/// Figure III.13's positive case: Utak with the 20 nearest squares empty and the object in
+/// the ring of 24 may grasp (with `strict_grasp`), two squares away.
+///
+/// ```text
+///   . . . . .
+///   . . * . A      A at square (x+3, y): in the ring of 24 (distance^2 = 9)
+///   . . . . .
+/// ```
+#[test]
+fn figure_iii_13_strict_grasp_allows_the_ring_of_24() {
+    let a = unit("box", 'A', true, 13.0, 10.0);
+    let cfg = Config { strict_grasp: true, ..Config::default() };
+    let mut t = build(room(30, 30), vec![a], 30, 30, P2::new(10.5, 10.5), cfg);
+    assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok);
+    assert_eq!(t.holding(), Some(0));
+    // Two squares away (distance^2 = 4, among the 20 nearest): refused.
+    let a = unit("box", 'A', true, 12.0, 10.0);
+    let cfg = Config { strict_grasp: true, ..Config::default() };
+    let mut t = build(room(30, 30), vec![a], 30, 30, P2::new(10.5, 10.5), cfg);
+    assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Nil);
+}
+
+/// A slide diagonally between two squares touching corner to corner is stopped: the point
+/// would pass through their shared corner, which lies in both closed squares.
+///
+/// ```text
+///   row 5   . Y .        Y: square (4, 5)    X: square (5, 4)
+///   row 4   . * X        Utak at (4.5, 4.5) slides NE toward the corner (5, 5)
+///   row 3   . . .
+/// ```
+#[test]
+fn slide_between_corner_touching_squares_is_stopped() {
+    for mode in [Mode::Digital, Mode::Exact] {
+        let objs = vec![unit("X", 'X', false, 5.0, 4.0), unit("Y", 'Y', false, 4.0, 5.0)];
+        let mut t = build(room(12, 12), objs, 12, 12, P2::new(4.5, 4.5), Config { mode, ..Config::default() });
+        let r = t.slide(3.0, std::f64::consts::FRAC_PI_4).unwrap();
+        assert_eq!(r.response, Response::Hit, "{}", mode.name());
+        let want = 0.5 * std::f64::consts::SQRT_2 - 0.01;
+        // In the exact mode Utak is a disk of diameter min_gap: he stops a little sooner.
+        let slack = if mode == Mode::Exact { 0.02 } else { 1e-9 };
+        assert!(r.achieved <= want + 1e-9 && r.achieved >= want - slack, "{}: achieved {}", mode.name(), r.achieved);
+        assert_eq!(t.utak_square(), (4, 4));
+    }
+    // A parallel offset path meets Y's south side first: stopped as well.
+    let objs = vec![unit("X", 'X', false, 5.0, 4.0), unit("Y", 'Y', false, 4.0, 5.0)];
+    let mut t = build(room(12, 12), objs, 12, 12, P2::new(4.3, 4.5), Config::default());
+    let r = t.slide(3.0, std::f64::consts::FRAC_PI_4).unwrap();
+    assert_eq!(r.response, Response::Hit);
+    assert!((r.achieved - (0.5 * std::f64::consts::SQRT_2 - 0.01)).abs() < 1e-8, "achieved {}", r.achieved);
+}
+
+/// An object pushed along a wall it touches is not stopped: the 2 x 1 box lies on a fixed
+/// wall (edge to edge); pushed east it slides along the wall the full distance; pushed
+/// away from it (north-east) too; pushed into it (south), not at all.
+///
+/// ```text
+///   row 3   * . . .        Utak at (5.5, 3.5), holding the box below him
+///   row 2   A A . .        A: the box [5, 7] x [2, 3]
+///   row 1   W W W W W      W: the fixed wall [2, 14] x [1, 2]
+/// ```
+#[test]
+fn object_pushed_along_a_wall_it_touches_is_not_stopped() {
+    let make = || {
+        let a = obj("box", 'A', true, &shifted(&shapes::rect(2.0, 1.0), 5.0, 2.0));
+        let wall = obj("wall", 'W', false, &shifted(&shapes::rect(12.0, 1.0), 2.0, 1.0));
+        let mut t = build(room(20, 10), vec![a, wall], 20, 10, P2::new(5.5, 3.5), Config::default());
+        assert_eq!(t.hold(Grasp::Direction(std::f64::consts::PI)).unwrap().response, Response::Ok);
+        t
+    };
+    let mut t = make();
+    let r = t.pushto(4.0, std::f64::consts::FRAC_PI_2).unwrap();
+    assert_eq!(r.response, Response::Ok, "along the wall: {r:?}");
+    assert_eq!(r.achieved, 4.0);
+    t.check_invariants().unwrap();
+    let mut t = make();
+    let r = t.pushto(2.0, std::f64::consts::FRAC_PI_4).unwrap();
+    assert_eq!(r.response, Response::Ok, "away from the wall: {r:?}");
+    let mut t = make();
+    let r = t.pushto(2.0, std::f64::consts::PI).unwrap();
+    assert_eq!(r.response, Response::Hit, "into the wall: {r:?}");
+    assert_eq!(r.achieved, 0.0);
+    // The same along the verge: a box on the verge's first free row.
+    let a = obj("box", 'A', true, &shifted(&shapes::rect(2.0, 1.0), 5.0, 1.0));
+    let mut t = build(room(20, 10), vec![a], 20, 10, P2::new(5.5, 2.5), Config::default());
+    assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok);
+    let r = t.pushto(-4.0, 3.0 * std::f64::consts::FRAC_PI_2).unwrap(); // backwards along W = east
+    assert_eq!(r.response, Response::Ok, "along the verge: {r:?}");
+    assert_eq!(t.bodies()[0].current()[0], P2::new(9.0, 1.0));
+}
+
+/// A start on a square's boundary moving away is no contact. Utak is brought exactly onto
+/// the east side of square (4, 4) by two exact pushes, lets go of the box there, and then
+/// slides east (away) the full distance, while a slide west (into the box) achieves 0.
+///
+/// ```text
+///   load:                  after pushto 0.5 W, 1.0 S, letgo:
+///   row 5  . A * .          . . . .
+///   row 4  . . . .          A A* .      Utak at (5.0, 4.5), on the boundary of (4, 4)
+///         3 4 5 6           3 4 5 6
+/// ```
+#[test]
+fn start_on_a_square_boundary_moving_away_is_no_contact() {
+    let a = obj("box", 'A', true, &[(4.25, 5.25), (4.75, 5.25), (4.75, 5.75), (4.25, 5.75)]);
+    let mut t = build(room(12, 12), vec![a], 12, 12, P2::new(5.5, 5.5), Config::default());
+    assert_eq!(t.hold(Grasp::Direction(3.0 * std::f64::consts::FRAC_PI_2)).unwrap().response, Response::Ok);
+    assert_eq!(t.pushto(0.5, 3.0 * std::f64::consts::FRAC_PI_2).unwrap().response, Response::Ok);
+    assert_eq!(t.pushto(1.0, std::f64::consts::PI).unwrap().response, Response::Ok);
+    assert_eq!(t.utak(), P2::new(5.0, 4.5));
+    assert_eq!(t.object_at(4, 4), Some(0));
+    assert_eq!(t.letgo().response, Response::Ok);
+    t.check_invariants().unwrap();
+    let mut east = t.clone();
+    let r = east.slide(3.0, std::f64::consts::FRAC_PI_2).unwrap();
+    assert_eq!(r.response, Response::Ok, "moving away from the box: {r:?}");
+    assert_eq!(r.achieved, 3.0);
+    // Sliding north along the box's side keeps him on its closed area: contact at once.
+    let mut north = t.clone();
+    let r = north.slide(0.4, 0.0).unwrap();
+    assert_eq!(r.response, Response::Hit, "along the boundary of the box's square: {r:?}");
+    assert_eq!(r.achieved, 0.0);
+    let mut west = t.clone();
+    let r = west.slide(3.0, 3.0 * std::f64::consts::FRAC_PI_2).unwrap();
+    assert_eq!(r.response, Response::Hit, "into the box: {r:?}");
+    assert_eq!(r.achieved, 0.0);
+}

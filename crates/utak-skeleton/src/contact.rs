@@ -1,0 +1,207 @@
+//! Contact points (V.2.4): the obstacle cells at the feet of a cell's fall-lines.
+//!
+//! Computed as SKEL-2 prescribes: contacts from LOWER parents in a backward scan, then from
+//! UPPER parents in a second forward scan. This gives every foot of every fall-line: a
+//! shortest path from a cell to a contact can always be reordered so that its UPPER links
+//! come first (near the cell) and its LOWER links last (near the contact), because a
+//! shortest path uses at most two adjacent major directions and these may be taken in
+//! either order. The feet are exactly the nearest obstacle cells (definition 3).
+//!
+//! Storage is compact: one `u32` per cell holds the contact itself when there is one (the
+//! common case), or an offset into a shared pool when there are several.
+use crate::grid::{Connectivity, Grid};
+use crate::skel1::{links, offsets, Heights};
+
+const FLAG: u32 = 1 << 31;
+const EMPTY: u32 = u32::MAX;
+
+/// The contact points of every padded cell (an obstacle cell is its own contact).
+///
+/// ```
+/// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights, contact::Contacts};
+/// let g = Grid::from_labels(&[0; 3], 3, 1).unwrap();
+/// let h = Heights::compute(&g, Connectivity::C8);
+/// let c = Contacts::compute(&g, &h, Connectivity::C8);
+/// assert_eq!(c.get(g.index(1, 0)).len(), 2); // the cells above and below
+/// ```
+#[derive(Clone, Debug)]
+pub struct Contacts {
+    ct: Vec<u32>,
+    pool: Vec<u32>,
+}
+
+impl Contacts {
+    /// Steps 2 and 3 of SKEL-2 (the contact unions) given final heights.
+    ///
+    /// ```
+    /// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights, contact::Contacts};
+    /// let g = Grid::from_labels(&[0, 0], 2, 1).unwrap();
+    /// let h = Heights::compute(&g, Connectivity::C8);
+    /// let c = Contacts::compute(&g, &h, Connectivity::C8);
+    /// assert_eq!(c.get(g.index(0, 0)).len(), 3);
+    /// ```
+    pub fn compute(g: &Grid, h: &Heights, conn: Connectivity) -> Contacts {
+        let n = g.labels.len();
+        let mut ct: Vec<u32> = (0..n as u32).collect();
+        for p in g.interior() {
+            if g.labels[p] == 0 {
+                ct[p] = EMPTY;
+            }
+        }
+        let mut c = Contacts { ct, pool: Vec::new() };
+        let (up, lo) = links(conn);
+        let up = offsets(g, &up);
+        let lo = offsets(g, &lo);
+        let mut scratch = Vec::with_capacity(64);
+        let mut parents = Vec::with_capacity(16);
+        let cells: Vec<usize> = g.interior().filter(|&p| g.labels[p] == 0).collect();
+        for &p in cells.iter().rev() {
+            parents.clear();
+            parents.extend(lo.iter().filter_map(|&(off, t, _)| {
+                let q = (p as isize + off) as usize;
+                (h.exact[p] == h.exact[q].add(&t)).then_some(q)
+            }));
+            c.union_into(p, &parents, false, &mut scratch);
+        }
+        for &p in &cells {
+            parents.clear();
+            parents.extend(up.iter().filter_map(|&(off, t, _)| {
+                let q = (p as isize + off) as usize;
+                (h.exact[p] == h.exact[q].add(&t)).then_some(q)
+            }));
+            c.union_into(p, &parents, true, &mut scratch);
+        }
+        c
+    }
+
+    /// Build from explicit sets (used by the Euclidean metric), one sorted set per cell.
+    pub(crate) fn from_sets(sets: Vec<Vec<u32>>) -> Contacts {
+        let mut c = Contacts { ct: vec![EMPTY; sets.len()], pool: Vec::new() };
+        for (p, s) in sets.iter().enumerate() {
+            c.store(p, s);
+        }
+        c
+    }
+
+    /// Build from per-cell results computed elsewhere (the parallel variant): `single[p]` is
+    /// the contact when there is one, `multi` lists the cells with several.
+    pub(crate) fn from_parts(single: Vec<u32>, multi: Vec<(usize, Vec<u32>)>) -> Contacts {
+        let mut c = Contacts { ct: single, pool: Vec::new() };
+        for (p, s) in multi {
+            c.store(p, &s);
+        }
+        c
+    }
+
+    fn store(&mut self, p: usize, s: &[u32]) {
+        match s.len() {
+            0 => self.ct[p] = EMPTY,
+            1 => self.ct[p] = s[0],
+            _ => {
+                self.ct[p] = FLAG | self.pool.len() as u32;
+                self.pool.push(s.len() as u32);
+                self.pool.extend_from_slice(s);
+            }
+        }
+    }
+
+    fn union_into(&mut self, p: usize, parents: &[usize], keep: bool, scratch: &mut Vec<u32>) {
+        let mut first = EMPTY;
+        let mut multi = false;
+        let own = if keep { Some(p) } else { None };
+        for q in own.into_iter().chain(parents.iter().copied()) {
+            let v = self.ct[q];
+            if v == EMPTY {
+                continue;
+            }
+            if v & FLAG != 0 || (first != EMPTY && v != first) {
+                multi = true;
+                break;
+            }
+            first = v;
+        }
+        if !multi {
+            self.ct[p] = first;
+            return;
+        }
+        scratch.clear();
+        for q in own.into_iter().chain(parents.iter().copied()) {
+            scratch.extend_from_slice(self.get(q));
+        }
+        scratch.sort_unstable();
+        scratch.dedup();
+        if keep && self.get(p).len() == scratch.len() {
+            return;
+        }
+        let s = std::mem::take(scratch);
+        self.store(p, &s);
+        *scratch = s;
+    }
+
+    /// The contacts of padded cell `p` (padded indices, ascending).
+    ///
+    /// ```
+    /// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights, contact::Contacts};
+    /// let g = Grid::from_labels(&[7], 1, 1).unwrap();
+    /// let h = Heights::compute(&g, Connectivity::C8);
+    /// let c = Contacts::compute(&g, &h, Connectivity::C8);
+    /// assert_eq!(c.get(g.index(0, 0)), &[g.index(0, 0) as u32]);
+    /// ```
+    #[inline]
+    pub fn get(&self, p: usize) -> &[u32] {
+        let v = self.ct[p];
+        if v == EMPTY {
+            &[]
+        } else if v & FLAG == 0 {
+            std::slice::from_ref(&self.ct[p])
+        } else {
+            let o = (v & !FLAG) as usize;
+            let len = self.pool[o] as usize;
+            &self.pool[o + 1..o + 1 + len]
+        }
+    }
+
+    /// Number of contacts of padded cell `p`.
+    ///
+    /// ```
+    /// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights, contact::Contacts};
+    /// let g = Grid::from_labels(&[0], 1, 1).unwrap();
+    /// let h = Heights::compute(&g, Connectivity::C8);
+    /// assert_eq!(Contacts::compute(&g, &h, Connectivity::C8).count(g.index(0, 0)), 4);
+    /// ```
+    #[inline]
+    pub fn count(&self, p: usize) -> usize {
+        let v = self.ct[p];
+        if v == EMPTY {
+            0
+        } else if v & FLAG == 0 {
+            1
+        } else {
+            self.pool[(v & !FLAG) as usize] as usize
+        }
+    }
+}
+
+/// Whether two cells are neighbourly: identical or HV-adjacent (V.2.4).
+///
+/// ```
+/// use utak_skeleton::contact::neighbourly_cells;
+/// assert!(neighbourly_cells(10, 11, 7) && neighbourly_cells(10, 17, 7));
+/// assert!(!neighbourly_cells(10, 18, 7));
+/// ```
+#[inline]
+pub fn neighbourly_cells(a: u32, b: u32, pw: usize) -> bool {
+    let d = a as i64 - b as i64;
+    d == 0 || d == 1 || d == -1 || d == pw as i64 || d == -(pw as i64)
+}
+
+/// Whether two non-empty sets of cells are neighbourly: some pair, one from each, is.
+///
+/// ```
+/// use utak_skeleton::contact::neighbourly_sets;
+/// assert!(neighbourly_sets(&[3, 40], &[41], 7));
+/// assert!(!neighbourly_sets(&[3], &[5], 7));
+/// ```
+pub fn neighbourly_sets(a: &[u32], b: &[u32], pw: usize) -> bool {
+    a.iter().any(|&x| b.iter().any(|&y| neighbourly_cells(x, y, pw)))
+}

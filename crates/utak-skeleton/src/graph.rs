@@ -1,0 +1,224 @@
+//! The skeletal graph (V.2.5): ridge points, junction cells and junction sets as vertices,
+//! crests as edges.
+use crate::contact::Contacts;
+use crate::grid::Grid;
+use crate::junction::junction_sets;
+use crate::ridge::{HalfGrid, ANCHOR, IN};
+use crate::skel1::Heights;
+
+/// A ridge cell: a network cell of the skeleton.
+pub const RIDGE_CELL: u8 = 0;
+/// A constructed ridge point between two HV-adjacent cells (SKEL-3).
+pub const RIDGE_POINT: u8 = 1;
+/// A point kept only to preserve the topology of the free region.
+pub const CONNECTOR: u8 = 2;
+/// A junction set: a group of ridge points filling whole csquares.
+pub const JUNCTION_SET: u8 = 3;
+
+/// The skeletal graph. Vertex `v` stands for the half-grid points
+/// `points[point_start[v]..point_start[v + 1]]`.
+///
+/// ```
+/// use utak_skeleton::{Skeleton, Options};
+/// let sk = Skeleton::compute_labels(&[0; 15], 5, 3, Options::default()).unwrap();
+/// let g = &sk.graph;
+/// assert_eq!(g.edges.len() + 1, g.pos.len()); // a tree: the free region has no hole
+/// ```
+#[derive(Clone, Debug, Default)]
+pub struct SkeletalGraph {
+    /// Position `(x, y)` of each vertex (cell centres at integers).
+    pub pos: Vec<[f64; 2]>,
+    /// Quench value (height) at each vertex.
+    pub quench: Vec<f64>,
+    /// Kind of each vertex ([`RIDGE_CELL`], [`RIDGE_POINT`], [`CONNECTOR`], [`JUNCTION_SET`]).
+    pub kind: Vec<u8>,
+    /// CSR offsets into `points`.
+    pub point_start: Vec<u32>,
+    /// Half-grid points of the vertices.
+    pub points: Vec<u32>,
+    /// Crests: pairs of vertices.
+    pub edges: Vec<[u32; 2]>,
+    /// Euclidean length of each crest.
+    pub length: Vec<f64>,
+}
+
+impl SkeletalGraph {
+    /// Build from a thinned half-grid.
+    pub fn from_half_grid(hg: &HalfGrid, g: &Grid, h: &Heights) -> SkeletalGraph {
+        let set: Vec<u32> = (0..hg.state.len() as u32)
+            .filter(|&x| hg.state[x as usize] & IN != 0)
+            .collect();
+        let group = junction_sets(&set, hg.w);
+        let mut node_of = vec![u32::MAX; set.len()];
+        let mut gr = SkeletalGraph::default();
+        let mut members: Vec<Vec<u32>> = Vec::new();
+        for i in 0..set.len() {
+            let rep = if group[i] == u32::MAX { i } else { group[i] as usize };
+            if node_of[rep] == u32::MAX {
+                node_of[rep] = members.len() as u32;
+                members.push(Vec::new());
+            }
+            node_of[i] = node_of[rep];
+            members[node_of[i] as usize].push(set[i]);
+        }
+        gr.point_start.push(0);
+        for m in &members {
+            let k = m.len() as f64;
+            let (mut sx, mut sy, mut q) = (0.0, 0.0, 0.0f64);
+            for &x in m {
+                let (px, py) = hg.position(x as usize);
+                sx += px;
+                sy += py;
+                q = q.max(hg.key4(g, h, x as usize) / 4.0);
+            }
+            let kind = if m.len() > 1 {
+                JUNCTION_SET
+            } else {
+                let x = m[0] as usize;
+                let (hx, hy) = (x % hg.w, x / hg.w);
+                if hg.state[x] & ANCHOR == 0 {
+                    CONNECTOR
+                } else if hx % 2 == 0 && hy % 2 == 0 {
+                    RIDGE_CELL
+                } else {
+                    RIDGE_POINT
+                }
+            };
+            gr.pos.push([sx / k, sy / k]);
+            gr.quench.push(q);
+            gr.kind.push(kind);
+            gr.points.extend_from_slice(m);
+            gr.point_start.push(gr.points.len() as u32);
+        }
+        let at = |x: u32| set.binary_search(&x).ok();
+        let w = hg.w as u32;
+        for (i, &x) in set.iter().enumerate() {
+            let has = |y: u32| hg.state[y as usize] & IN != 0;
+            let link = |j: usize, gr: &mut SkeletalGraph| {
+                let (a, b) = (node_of[i], node_of[j]);
+                if a != b {
+                    let (pa, pb) = (gr.pos[a as usize], gr.pos[b as usize]);
+                    gr.edges.push([a, b]);
+                    gr.length.push((pa[0] - pb[0]).hypot(pa[1] - pb[1]));
+                }
+            };
+            if let Some(j) = at(x + 1) {
+                link(j, &mut gr);
+            }
+            if let Some(j) = at(x + w) {
+                link(j, &mut gr);
+            }
+            if !has(x + 1) && !has(x + w) {
+                if let Some(j) = at(x + w + 1) {
+                    link(j, &mut gr);
+                }
+            }
+            if !has(x - 1) && !has(x + w) {
+                if let Some(j) = at(x + w - 1) {
+                    link(j, &mut gr);
+                }
+            }
+        }
+        gr
+    }
+
+    /// Number of vertices.
+    ///
+    /// ```
+    /// assert_eq!(utak_skeleton::graph::SkeletalGraph::default().len(), 0);
+    /// ```
+    pub fn len(&self) -> usize {
+        self.pos.len()
+    }
+
+    /// Whether the graph has no vertex.
+    ///
+    /// ```
+    /// assert!(utak_skeleton::graph::SkeletalGraph::default().is_empty());
+    /// ```
+    pub fn is_empty(&self) -> bool {
+        self.pos.is_empty()
+    }
+
+    /// The half-grid points of vertex `v`.
+    pub fn points_of(&self, v: usize) -> &[u32] {
+        &self.points[self.point_start[v] as usize..self.point_start[v + 1] as usize]
+    }
+
+    /// The contacts (padded cell indices, sorted) of vertex `v` into `out`.
+    pub fn contacts_of(
+        &self,
+        v: usize,
+        hg_w: usize,
+        g: &Grid,
+        c: &Contacts,
+        out: &mut Vec<u32>,
+    ) {
+        out.clear();
+        for &x in self.points_of(v) {
+            let (hx, hy) = (x as usize % hg_w, x as usize / hg_w);
+            let p = (hy / 2) * g.pw + hx / 2;
+            let cand: &[usize] = match (hx % 2, hy % 2) {
+                (0, 0) => &[p],
+                (1, 0) => &[p, p + 1],
+                (0, 1) => &[p, p + g.pw],
+                _ => &[p, p + 1, p + g.pw, p + g.pw + 1],
+            };
+            for &q in cand {
+                if g.labels[q] == 0 {
+                    out.extend_from_slice(c.get(q));
+                }
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
+    }
+
+    /// Vertex degrees.
+    ///
+    /// ```
+    /// assert!(utak_skeleton::graph::SkeletalGraph::default().degrees().is_empty());
+    /// ```
+    pub fn degrees(&self) -> Vec<u32> {
+        let mut d = vec![0u32; self.len()];
+        for e in &self.edges {
+            d[e[0] as usize] += 1;
+            d[e[1] as usize] += 1;
+        }
+        d
+    }
+
+    /// Number of connected components (union-find over the crests).
+    ///
+    /// ```
+    /// assert_eq!(utak_skeleton::graph::SkeletalGraph::default().components(), 0);
+    /// ```
+    pub fn components(&self) -> usize {
+        let mut parent: Vec<usize> = (0..self.len()).collect();
+        fn find(p: &mut [usize], mut a: usize) -> usize {
+            while p[a] != a {
+                p[a] = p[p[a]];
+                a = p[a];
+            }
+            a
+        }
+        let mut n = self.len();
+        for e in &self.edges {
+            let (a, b) = (find(&mut parent, e[0] as usize), find(&mut parent, e[1] as usize));
+            if a != b {
+                parent[a] = b;
+                n -= 1;
+            }
+        }
+        n
+    }
+
+    /// Number of independent cycles: edges - vertices + components.
+    ///
+    /// ```
+    /// assert_eq!(utak_skeleton::graph::SkeletalGraph::default().cycles(), 0);
+    /// ```
+    pub fn cycles(&self) -> usize {
+        self.edges.len() + self.components() - self.len()
+    }
+}

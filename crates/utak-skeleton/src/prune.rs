@@ -1,0 +1,1 @@
+//! Pruning superfluous branches (V.2.7).

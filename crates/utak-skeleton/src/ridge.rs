@@ -1,0 +1,314 @@
+//! Ridge-following (V.2.5): linking the ridge cells into a thin connected structure.
+//!
+//! The thesis links contiguous ridge cells (cells and constructed points on a common
+//! csquare) into crests. Here the links live on the *half-grid*: the lattice of cell centres,
+//! side midpoints of csquares (where constructed ridge points sit) and csquare centres. A
+//! half-grid point is free when the network's links through it are: a cell when free, a side
+//! midpoint when both its cells are, a centre when either diagonal pair is. With
+//! 8-connected free space and 4-connected obstacles this lattice has the topology of the
+//! free region of the network.
+//!
+//! The ridge points are anchors; every other free point is removed, lowest first (by
+//! quench), whenever it is *simple* (its removal changes no connectivity). Then anchors that
+//! are simple and not the tip of a branch are removed the same way, to thin double rows. Only
+//! simple points ever go, so the result has exactly the connected components and holes of
+//! the free region, whatever the ridge points were: the skeletal graph of a connected region
+//! is connected, with one independent cycle per hole. Points kept that are not ridge points
+//! are *connectors*: they show where the ridge points alone would break the topology.
+use crate::contact::Contacts;
+use crate::grid::Grid;
+use crate::skel1::Heights;
+use crate::skel3::RidgePoints;
+
+/// In the thinned set.
+pub const IN: u8 = 1;
+/// A ridge point (never removed in the first phase).
+pub const ANCHOR: u8 = 2;
+const DONE: u8 = 4;
+const QUEUED: u8 = 8;
+
+/// Offsets of the 8 neighbours in the order of the bits of a neighbourhood mask.
+pub const RING: [(i64, i64); 8] =
+    [(1, 0), (1, -1), (0, -1), (-1, -1), (-1, 0), (-1, 1), (0, 1), (1, 1)];
+
+/// The half-grid: one byte of state per point.
+///
+/// ```
+/// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights, ridge::HalfGrid};
+/// let g = Grid::from_labels(&[0; 4], 2, 2).unwrap();
+/// let hg = HalfGrid::new(&g);
+/// assert_eq!(hg.w, 2 * g.pw - 1);
+/// ```
+#[derive(Clone, Debug)]
+pub struct HalfGrid {
+    /// Width of the half-grid.
+    pub w: usize,
+    /// Height of the half-grid.
+    pub h: usize,
+    /// State bits per point ([`IN`], [`ANCHOR`], ...).
+    pub state: Vec<u8>,
+}
+
+/// Whether a point with this neighbourhood mask is simple for 8-connected foreground and
+/// 4-connected background (exactly one foreground 8-component and one background
+/// 4-component touching the point in its 8-neighbourhood).
+///
+/// ```
+/// use utak_skeleton::ridge::simple_table;
+/// let t = simple_table();
+/// assert!(t[0b0000_0001]);   // an end point
+/// assert!(!t[0b0001_0001]);  // a point between east and west
+/// assert!(!t[0b1111_1111]);  // an interior point
+/// assert!(!t[0]);            // an isolated point
+/// ```
+pub fn simple_table() -> [bool; 256] {
+    let mut t = [false; 256];
+    for (m, slot) in t.iter_mut().enumerate() {
+        let fg: Vec<usize> = (0..8).filter(|&k| m >> k & 1 == 1).collect();
+        let bg: Vec<usize> = (0..8).filter(|&k| m >> k & 1 == 0).collect();
+        let c8 = components(&fg, |a, b| {
+            let (da, db) = (RING[a], RING[b]);
+            (da.0 - db.0).abs().max((da.1 - db.1).abs()) == 1
+        });
+        let c4 = components(&bg, |a, b| {
+            let (da, db) = (RING[a], RING[b]);
+            (da.0 - db.0).abs() + (da.1 - db.1).abs() == 1
+        });
+        let touching = c4.iter().filter(|c| c.iter().any(|&k| k % 2 == 0)).count();
+        *slot = c8.len() == 1 && touching == 1;
+    }
+    t
+}
+
+fn components(set: &[usize], adj: impl Fn(usize, usize) -> bool) -> Vec<Vec<usize>> {
+    let mut seen = vec![false; set.len()];
+    let mut out = Vec::new();
+    for s in 0..set.len() {
+        if seen[s] {
+            continue;
+        }
+        seen[s] = true;
+        let mut comp = vec![set[s]];
+        let mut stack = vec![s];
+        while let Some(i) = stack.pop() {
+            for j in 0..set.len() {
+                if !seen[j] && adj(set[i], set[j]) {
+                    seen[j] = true;
+                    comp.push(set[j]);
+                    stack.push(j);
+                }
+            }
+        }
+        out.push(comp);
+    }
+    out
+}
+
+impl HalfGrid {
+    /// An empty half-grid over the padded network.
+    ///
+    /// ```
+    /// let g = utak_skeleton::grid::Grid::from_labels(&[0], 1, 1).unwrap();
+    /// assert_eq!(utak_skeleton::ridge::HalfGrid::new(&g).state.len(), 9 * 9);
+    /// ```
+    pub fn new(g: &Grid) -> HalfGrid {
+        let w = 2 * g.pw - 1;
+        let h = 2 * g.ph - 1;
+        HalfGrid { w, h, state: vec![0; w * h] }
+    }
+
+    /// Mark free points and anchors: `cells` are the ridge cells, `pts` the constructed ridge
+    /// points (if any).
+    pub fn mark(&mut self, g: &Grid, cells: &[bool], pts: Option<&RidgePoints>) {
+        let pw = g.pw;
+        let f = |p: usize| g.labels[p] == 0;
+        for py in 1..g.ph - 1 {
+            for px in 1..pw - 1 {
+                let p = py * pw + px;
+                let base = (2 * py) * self.w + 2 * px;
+                if f(p) {
+                    self.state[base] = IN | if cells[p] { ANCHOR } else { 0 };
+                }
+                if f(p) && f(p + 1) {
+                    let a = pts.is_some_and(|r| r.east[p]);
+                    self.state[base + 1] = IN | if a { ANCHOR } else { 0 };
+                }
+                if f(p) && f(p + pw) {
+                    let a = pts.is_some_and(|r| r.south[p]);
+                    self.state[base + self.w] = IN | if a { ANCHOR } else { 0 };
+                }
+                if (f(p) && f(p + pw + 1)) || (f(p + 1) && f(p + pw)) {
+                    self.state[base + self.w + 1] = IN;
+                }
+            }
+        }
+    }
+
+    /// The neighbourhood mask of point `x` (bit `k` set when neighbour [`RING`]`[k]` is in).
+    #[inline]
+    pub fn mask(&self, x: usize) -> u8 {
+        let w = self.w;
+        let s = &self.state;
+        (s[x + 1] & IN)
+            | (s[x + 1 - w] & IN) << 1
+            | (s[x - w] & IN) << 2
+            | (s[x - 1 - w] & IN) << 3
+            | (s[x - 1] & IN) << 4
+            | (s[x - 1 + w] & IN) << 5
+            | (s[x + w] & IN) << 6
+            | (s[x + 1 + w] & IN) << 7
+    }
+
+    #[inline]
+    fn neighbours(&self, x: usize) -> [usize; 8] {
+        let w = self.w;
+        [x + 1, x + 1 - w, x - w, x - 1 - w, x - 1, x - 1 + w, x + w, x + 1 + w]
+    }
+
+    /// Four times the quench value at point `x`: the height of a cell, the sum of the two
+    /// heights at a side midpoint, the sum of the four corner heights at a centre.
+    #[inline]
+    pub fn key4(&self, g: &Grid, h: &Heights, x: usize) -> f64 {
+        let (hx, hy) = (x % self.w, x / self.w);
+        let p = (hy / 2) * g.pw + hx / 2;
+        let v = &h.value;
+        match (hx % 2, hy % 2) {
+            (0, 0) => 4.0 * v[p],
+            (1, 0) => 2.0 * (v[p] + v[p + 1]),
+            (0, 1) => 2.0 * (v[p] + v[p + g.pw]),
+            _ => v[p] + v[p + 1] + v[p + g.pw] + v[p + g.pw + 1],
+        }
+    }
+
+    /// Thin the free points down to the skeleton, as the module documentation describes.
+    pub fn thin(&mut self, g: &Grid, h: &Heights) {
+        let table = simple_table();
+        let n = self.state.len();
+        let mut counts: Vec<u32> = Vec::new();
+        let mut anchors: Vec<(u32, u32)> = Vec::new();
+        for x in 0..n {
+            let s = self.state[x];
+            if s & IN == 0 {
+                continue;
+            }
+            let b = self.key4(g, h, x) as usize;
+            if s & ANCHOR != 0 {
+                anchors.push((b as u32, x as u32));
+                continue;
+            }
+            if b >= counts.len() {
+                counts.resize(b + 1, 0);
+            }
+            counts[b] += 1;
+        }
+        let nb = counts.len();
+        let mut start = vec![0u32; nb + 1];
+        for b in 0..nb {
+            start[b + 1] = start[b] + counts[b];
+        }
+        let mut fill = start.clone();
+        let mut order = vec![0u32; start[nb] as usize];
+        for x in 0..n {
+            let s = self.state[x];
+            if s & IN != 0 && s & ANCHOR == 0 {
+                let b = self.key4(g, h, x) as usize;
+                order[fill[b] as usize] = x as u32;
+                fill[b] += 1;
+            }
+        }
+        let mut queue: Vec<u32> = Vec::new();
+        for b in 0..nb {
+            for &x in &order[start[b] as usize..start[b + 1] as usize] {
+                self.visit(x as usize, &table, false, &mut queue);
+            }
+            self.drain(&table, false, &mut queue);
+        }
+        drop(order);
+        anchors.sort_unstable();
+        for &(_, x) in &anchors {
+            self.visit(x as usize, &table, true, &mut queue);
+            self.drain(&table, true, &mut queue);
+        }
+    }
+
+    fn drain(&mut self, table: &[bool; 256], phase2: bool, queue: &mut Vec<u32>) {
+        let mut head = 0;
+        while head < queue.len() {
+            let x = queue[head] as usize;
+            head += 1;
+            self.state[x] &= !QUEUED;
+            self.visit(x, table, phase2, queue);
+        }
+        queue.clear();
+    }
+
+    #[inline]
+    fn visit(&mut self, x: usize, table: &[bool; 256], phase2: bool, queue: &mut Vec<u32>) {
+        let s = self.state[x];
+        if s & IN == 0 {
+            return;
+        }
+        self.state[x] = s | DONE;
+        let m = self.mask(x);
+        if !table[m as usize] {
+            return;
+        }
+        if s & ANCHOR != 0 && (!phase2 || m.count_ones() < 2) {
+            return;
+        }
+        self.state[x] &= !IN;
+        for y in self.neighbours(x) {
+            let t = self.state[y];
+            let eligible = phase2 || t & ANCHOR == 0;
+            if t & IN != 0 && t & DONE != 0 && t & QUEUED == 0 && eligible {
+                self.state[y] = t | QUEUED;
+                queue.push(y as u32);
+            }
+        }
+    }
+
+    /// Image coordinates `(x, y)` of half-grid point `x` (cell centres at integers).
+    ///
+    /// ```
+    /// let g = utak_skeleton::grid::Grid::from_labels(&[0; 4], 2, 2).unwrap();
+    /// let hg = utak_skeleton::ridge::HalfGrid::new(&g);
+    /// assert_eq!(hg.position(5 * hg.w + 4), (0.0, 0.5));
+    /// ```
+    pub fn position(&self, x: usize) -> (f64, f64) {
+        let pad = crate::grid::PAD as f64;
+        ((x % self.w) as f64 / 2.0 - pad, (x / self.w) as f64 / 2.0 - pad)
+    }
+
+    /// The padded cells whose contacts a point carries: the cell itself, the two cells of a
+    /// side midpoint, or the free corners of a centre.
+    pub fn cells_of(&self, g: &Grid, x: usize) -> ([usize; 4], usize) {
+        let (hx, hy) = (x % self.w, x / self.w);
+        let p = (hy / 2) * g.pw + hx / 2;
+        let mut out = [0usize; 4];
+        let mut k = 0;
+        let cand: &[usize] = match (hx % 2, hy % 2) {
+            (0, 0) => &[p],
+            (1, 0) => &[p, p + 1],
+            (0, 1) => &[p, p + g.pw],
+            _ => &[p, p + 1, p + g.pw, p + g.pw + 1],
+        };
+        for &c in cand {
+            if g.labels[c] == 0 {
+                out[k] = c;
+                k += 1;
+            }
+        }
+        (out, k)
+    }
+
+    /// The union of the contacts of a point's cells, sorted, into `out`.
+    pub fn contacts_of(&self, g: &Grid, c: &Contacts, x: usize, out: &mut Vec<u32>) {
+        out.clear();
+        let (cells, k) = self.cells_of(g, x);
+        for &p in &cells[..k] {
+            out.extend_from_slice(c.get(p));
+        }
+        out.sort_unstable();
+        out.dedup();
+    }
+}

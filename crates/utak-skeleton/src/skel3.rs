@@ -1,0 +1,64 @@
+//! SKEL-3 (V.2.4): constructed ridge points between HV-adjacent cells whose contact sets are
+//! not neighbourly; the skeleton is these points plus the cells with several contacts.
+use crate::contact::{neighbourly_sets, Contacts};
+use crate::grid::Grid;
+
+/// Constructed ridge points, as two masks over padded cells: `east[p]` marks a point between
+/// `p` and its east neighbour `p + 1`, `south[p]` one between `p` and `p + pw` (the next row).
+///
+/// ```
+/// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights, contact::Contacts, skel3};
+/// // Even corridor of width 2: a ridge point between the two rows in every column.
+/// let g = Grid::from_labels(&[0; 20], 10, 2).unwrap();
+/// let h = Heights::compute(&g, Connectivity::C8);
+/// let c = Contacts::compute(&g, &h, Connectivity::C8);
+/// let r = skel3::RidgePoints::compute(&g, &c);
+/// assert!(r.south[g.index(5, 0)]);
+/// ```
+#[derive(Clone, Debug)]
+pub struct RidgePoints {
+    /// A constructed point between `p` and `p + 1`.
+    pub east: Vec<bool>,
+    /// A constructed point between `p` and `p + pw`.
+    pub south: Vec<bool>,
+}
+
+impl RidgePoints {
+    /// Step 4 of SKEL-3.
+    ///
+    /// ```
+    /// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights, contact::Contacts, skel3};
+    /// let g = Grid::from_labels(&[0; 9], 9, 1).unwrap();
+    /// let h = Heights::compute(&g, Connectivity::C8);
+    /// let c = Contacts::compute(&g, &h, Connectivity::C8);
+    /// assert_eq!(skel3::RidgePoints::compute(&g, &c).count(), 0);
+    /// ```
+    pub fn compute(g: &Grid, c: &Contacts) -> RidgePoints {
+        let n = g.labels.len();
+        let mut east = vec![false; n];
+        let mut south = vec![false; n];
+        let pw = g.pw;
+        for p in g.interior() {
+            if g.labels[p] != 0 {
+                continue;
+            }
+            let cp = c.get(p);
+            for (q, out) in [(p + 1, &mut east), (p + pw, &mut south)] {
+                if g.labels[q] == 0 && !neighbourly_sets(cp, c.get(q), pw) {
+                    out[p] = true;
+                }
+            }
+        }
+        RidgePoints { east, south }
+    }
+
+    /// Number of constructed ridge points.
+    ///
+    /// ```
+    /// let r = utak_skeleton::skel3::RidgePoints { east: vec![true, false], south: vec![true, true] };
+    /// assert_eq!(r.count(), 3);
+    /// ```
+    pub fn count(&self) -> usize {
+        self.east.iter().filter(|&&x| x).count() + self.south.iter().filter(|&&x| x).count()
+    }
+}

@@ -43,3 +43,53 @@ fn holes_count_isolated_obstacles() {
     assert_eq!(sk.holes(), 4);
     assert_eq!(sk.graph.cycles(), 4);
 }
+
+#[test]
+fn pruning_keeps_topology_and_only_removes_branches() {
+    for seed in 0..cases(300) as u64 {
+        let im = random_shape(seed, 28);
+        let sk = Skeleton::compute_labels(&im.labels, im.w, im.h, Options::default()).unwrap();
+        for bay in [1.0, 2.0, 4.0] {
+            let (g, pg) = utak_skeleton::prune::prune(&sk, bay);
+            assert_eq!(g.components(), sk.graph.components(), "seed {seed}");
+            assert_eq!(g.cycles(), sk.graph.cycles(), "seed {seed}");
+            assert!(pg.edges.len() <= sk.pathgraph.edges.len());
+            // Every kept vertex was a vertex of the unpruned graph, at the same place.
+            for p in &g.pos {
+                assert!(sk.graph.pos.contains(p));
+            }
+        }
+    }
+}
+
+/// V.2.7: a slightly rotated rectangle digitises into a staircase whose steps each grow a
+/// little branch; pruning with a bay of four cells removes them (on the 8-connected network the branch of a one-cell step runs along a flat side of the octagonal distance ball, so its two contacts are about three cells apart).
+#[test]
+fn pruning_removes_digitisation_steps_of_a_rotated_room() {
+    let (w, h) = (60, 40);
+    let t: f64 = 0.08;
+    let (c, s) = (t.cos(), t.sin());
+    let mut im = Image::new(w, h);
+    for j in 0..h {
+        for i in 0..w {
+            let (dx, dy) = (i as f64 - 30.0, j as f64 - 20.0);
+            if (dx * c + dy * s).abs() > 25.0 || (-dx * s + dy * c).abs() > 14.0 {
+                im.set(i as i64, j as i64, 1);
+            }
+        }
+    }
+    let sk = Skeleton::compute_labels(&im.labels, w, h, Options::default()).unwrap();
+    let ends = |pg: &utak_skeleton::pathgraph::PathGraph| {
+        let mut d = vec![0; pg.vertices.len()];
+        for e in &pg.edges {
+            d[e[0] as usize] += 1;
+            d[e[1] as usize] += 1;
+        }
+        d.iter().filter(|&&x| x == 1).count()
+    };
+    let before = ends(&sk.pathgraph);
+    let (_, pg) = utak_skeleton::prune::prune(&sk, 4.0);
+    let after = ends(&pg);
+    assert!(before > 8, "the staircase should grow branches ({before})");
+    assert!(after <= 6 && after >= 4, "{before} ends before, {after} after");
+}

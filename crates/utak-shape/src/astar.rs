@@ -52,7 +52,7 @@ const STEPS: [(i64, i64, f64); 8] = [
 /// for j in 0..6 { blocked[j * 7 + 3] = true; }
 /// let r = search(&blocked, 7, 7, (0, 0), (6, 0), Heuristic::Euclidean, false);
 /// assert_eq!(r.cells.as_ref().unwrap().first(), Some(&(0, 0)));
-/// assert!((r.length - (4.0 * 2f64.sqrt() + 4.0)).abs() < 1e-9);
+/// assert!((r.length - (6.0 * 2f64.sqrt() + 6.0)).abs() < 1e-9);   // up to the gap and down
 /// ```
 pub fn search(blocked: &[bool], w: usize, h: usize, start: (usize, usize), goal: (usize, usize), heuristic: Heuristic, record: bool) -> AStar {
     let n = w * h;

@@ -30,14 +30,32 @@ pub struct FeatureMap {
 }
 
 impl FeatureMap {
-    /// The transform of a row-major obstacle mask.
+    /// The transform of a row-major obstacle mask, framed by verge.
     pub fn new(blocked: &[bool], w: usize, h: usize) -> FeatureMap {
+        FeatureMap::build(blocked, w, h, true)
+    }
+    /// The transform without the frame: contacts are only the mask's own obstacle cells,
+    /// of which there must be at least one.
+    pub fn unframed(blocked: &[bool], w: usize, h: usize) -> FeatureMap {
+        assert!(blocked.iter().any(|&b| b), "an unframed transform needs an obstacle cell");
+        FeatureMap::build(blocked, w, h, false)
+    }
+    fn build(blocked: &[bool], w: usize, h: usize, framed: bool) -> FeatureMap {
         assert_eq!(blocked.len(), w * h, "mask must hold w * h cells");
         let (pw, ph) = (w + 2, h + 2);
-        let obst = |x: usize, y: usize| x == 0 || y == 0 || x == pw - 1 || y == ph - 1 || blocked[(y - 1) * w + (x - 1)];
+        let obst = |x: usize, y: usize| {
+            if x == 0 || y == 0 || x == pw - 1 || y == ph - 1 {
+                framed
+            } else {
+                blocked[(y - 1) * w + (x - 1)]
+            }
+        };
         // Column pass: nearest obstacle row in the same column, by two sweeps.
+        // Without a frame a column may hold no obstacle: its sentinel rows lie far outside,
+        // so the parabolas they give never win where a real contact exists.
+        const FAR: u32 = 1 << 20;
         let mut near = vec![0u32; pw * ph];
-        let mut last = vec![0u32; pw];
+        let mut last = vec![if framed { 0 } else { FAR }; pw];
         for y in 0..ph {
             for x in 0..pw {
                 if obst(x, y) {
@@ -46,14 +64,14 @@ impl FeatureMap {
                 near[y * pw + x] = last[x];
             }
         }
-        let mut next = vec![(ph - 1) as u32; pw];
+        let mut next = vec![if framed { (ph - 1) as u32 } else { 3 * FAR }; pw];
         for y in (0..ph).rev() {
             for x in 0..pw {
                 if obst(x, y) {
                     next[x] = y as u32;
                 }
-                let up = near[y * pw + x];
-                if next[x] as usize - y < y - up as usize {
+                let up = near[y * pw + x] as i64;
+                if (next[x] as i64 - y as i64).abs() < (y as i64 - up).abs() {
                     near[y * pw + x] = next[x];
                 }
             }

@@ -15,10 +15,11 @@
 //! use utak_tabletop::geom::P2;
 //! let block = vec![P2::new(4.0, 2.0), P2::new(6.0, 2.0), P2::new(6.0, 8.0), P2::new(4.0, 8.0)];
 //! let scr = Screen::from_polygons(&[("block".into(), block)], Window::bounds(0.0, 0.0, 10.0, 10.0, 1.0)).unwrap();
-//! let planner = Planner::new(&scr);
+//! let planner = Planner::new(scr);
 //! let routes = planner.find(&Query::new(P2::new(1.5, 5.0), P2::new(8.5, 5.0)).k(2)).unwrap();
 //! assert_eq!(routes.len(), 2);                       // north of the block, and south of it
-//! assert!(routes[0].length < 9.0);                   // tightened round one of its corners
+//! let taut = 2.0 * 2.5f64.hypot(3.0) + 2.0;           // over two corners of the block
+//! assert!((routes[0].length - taut).abs() < 1e-9);
 //! ```
 #![warn(missing_docs)]
 

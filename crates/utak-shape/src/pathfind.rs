@@ -25,6 +25,7 @@ use crate::skeletal::{FeatureSkeleton, Skeletal};
 use crate::{fault, Result};
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashMap, VecDeque};
+use std::sync::Arc;
 use utak_tabletop::geom::P2;
 
 /// How a route is tightened.
@@ -122,12 +123,12 @@ struct Edge {
 const STEPS: [(i64, i64); 8] = [(0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -1), (-1, 0), (-1, 1)];
 
 /// A screen prepared for path-finding: its skeleton, holes and search graph, built once.
-pub struct Planner<'s> {
+pub struct Planner {
     /// The screen.
-    pub screen: &'s Screen,
+    pub screen: Arc<Screen>,
     /// Its exact distance and feature transform.
     pub features: FeatureMap,
-    skel: Box<dyn Skeletal + 's>,
+    skel: Box<dyn Skeletal>,
     /// Its holes and cuts.
     pub cuts: Cuts,
     node: Vec<u32>,
@@ -138,26 +139,28 @@ pub struct Planner<'s> {
     pub passages: Vec<Passage>,
 }
 
-impl<'s> Planner<'s> {
+impl Planner {
     /// Prepare a screen with the stand-in skeleton ([`FeatureSkeleton`]).
-    pub fn new(screen: &'s Screen) -> Planner<'s> {
+    pub fn new(screen: impl Into<Arc<Screen>>) -> Planner {
+        let screen = screen.into();
         let features = FeatureMap::new(&screen.blocked(), screen.width(), screen.height());
-        let sk = FeatureSkeleton::from_features(screen, features.clone(), 0.35);
+        let sk = FeatureSkeleton::from_features(&screen, features.clone(), 0.35);
         Planner::build(screen, features, Box::new(sk))
     }
     /// Prepare a screen with any skeleton.
-    pub fn with_skeleton(screen: &'s Screen, skel: Box<dyn Skeletal + 's>) -> Result<Planner<'s>> {
+    pub fn with_skeleton(screen: impl Into<Arc<Screen>>, skel: Box<dyn Skeletal>) -> Result<Planner> {
+        let screen = screen.into();
         if skel.dims() != (screen.width(), screen.height()) {
             return fault(format!("skeleton is {:?} cells but the screen is {:?}", skel.dims(), (screen.width(), screen.height())));
         }
         let features = FeatureMap::new(&screen.blocked(), screen.width(), screen.height());
         Ok(Planner::build(screen, features, skel))
     }
-    fn build(screen: &'s Screen, features: FeatureMap, skel: Box<dyn Skeletal + 's>) -> Planner<'s> {
-        let cuts = Cuts::new(screen);
+    fn build(screen: Arc<Screen>, features: FeatureMap, skel: Box<dyn Skeletal>) -> Planner {
+        let cuts = Cuts::new(&screen);
         let (w, h) = (screen.width(), screen.height());
         let mut on: Vec<bool> = (0..w * h).map(|idx| screen.is_free(idx) && skel.is_skeletal(idx)).collect();
-        bridge(screen, &mut on);
+        bridge(&screen, &mut on);
         let mut node = vec![u32::MAX; w * h];
         let mut cell = Vec::new();
         for idx in 0..w * h {
@@ -187,13 +190,17 @@ impl<'s> Planner<'s> {
     pub fn skeleton(&self) -> &dyn Skeletal {
         self.skel.as_ref()
     }
+    /// Whether a cell is in the search graph (skeletal, or a bridge between skeleton pieces).
+    pub fn is_node(&self, idx: usize) -> bool {
+        self.node[idx] != u32::MAX
+    }
     /// Number of skeletal cells in the search graph.
     pub fn skeletal_cells(&self) -> usize {
         self.cell.len()
     }
     /// The cell one step from `(i, j)`, if it is free and the step is allowed.
     fn step(&self, i: i64, j: i64, di: i64, dj: i64) -> Option<usize> {
-        let s = self.screen;
+        let s = &self.screen;
         if !s.free_at(i + di, j + dj) {
             return None;
         }
@@ -240,7 +247,7 @@ impl<'s> Planner<'s> {
     }
 
     fn attach(&self, p: P2, what: &str, r: f64) -> Result<usize> {
-        let scr = self.screen;
+        let scr = &self.screen;
         if !p.is_finite() {
             return fault(format!("{what} ({}, {}) must be finite numbers", p.x, p.y));
         }
@@ -400,7 +407,7 @@ impl<'s> Planner<'s> {
 
     /// Assemble, tighten and describe a route from its cells.
     fn route(&self, cells: Vec<usize>, q: &Query) -> Result<Route> {
-        let scr = self.screen;
+        let scr = &self.screen;
         let w = scr.width();
         let xy: Vec<(i64, i64)> = cells.iter().map(|&c| ((c % w) as i64, (c / w) as i64)).collect();
         let lay = |xy: &[(i64, i64)]| {
@@ -458,7 +465,7 @@ impl<'s> Planner<'s> {
 
     /// The nearest object on the left and on the right of each cell of a chain.
     fn sides(&self, xy: &[(i64, i64)]) -> Vec<(String, String)> {
-        let scr = self.screen;
+        let scr = &self.screen;
         let n = xy.len();
         let mut out: Vec<(Option<u32>, Option<u32>)> = Vec::with_capacity(n);
         let mut contacts = Vec::new();
@@ -620,7 +627,7 @@ fn bridge(scr: &Screen, on: &mut [bool]) {
 }
 
 #[doc(hidden)]
-impl Planner<'_> {
+impl Planner {
     /// Debugging aid: whether start and goal climbed, and their skeletal nodes.
     pub fn debug_attach(&self, q: &Query) -> (Option<usize>, Option<usize>) {
         let s = self.attach(q.start, "start", q.radius).unwrap();

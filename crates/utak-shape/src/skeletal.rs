@@ -16,7 +16,7 @@ use crate::distance::FeatureMap;
 use crate::screen::Screen;
 
 /// A skeleton of the free cells of a screen, as SHAPE uses it.
-pub trait Skeletal: Sync {
+pub trait Skeletal: Send + Sync {
     /// Screen size `(w, h)`.
     fn dims(&self) -> (usize, usize);
     /// The quench function (height) of a free cell, in cells; 0 on obstacles.

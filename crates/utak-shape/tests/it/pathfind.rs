@@ -10,7 +10,7 @@ fn best_of_k_routes_matches_the_exact_shortest_path() {
         let size = 60.0;
         let objs = clutter(seed, 14, size);
         let scr = screen(&objs, size, 2.0);
-        let planner = Planner::new(&scr);
+        let planner = Planner::new(scr.clone());
         let mut rng = Rng(seed + 1000);
         for _ in 0..3 {
             let (s, g) = (free_point(&mut rng, &scr, size, 1.0), free_point(&mut rng, &scr, size, 1.0));

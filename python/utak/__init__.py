@@ -5,6 +5,7 @@ PPA (the perceive-plan-act controller). See the README and ``docs/glossary.md``.
 """
 
 from utak._core import ActionResult, RetinalImpression, __version__
+from utak.skel import skeleton, Skeleton
 from utak.tabletop import Tabletop
 from utak.world import World, WorldError, WorldObject
 

@@ -133,6 +133,48 @@ class _TabletopSenses:
 
 # --- skeleton ---
 
+class SkeletonCore:
+    """A computed skeleton (immutable; pruning returns a new one)."""
+    @property
+    def shape(self) -> tuple[int, int]: ...
+    def height(self) -> npt.NDArray[np.float64]: ...
+    def height_exact(self) -> npt.NDArray[np.int32]: ...
+    def ridge_cells(self) -> npt.NDArray[np.bool_]: ...
+    def ridge_points(self) -> npt.NDArray[np.float64]: ...
+    def contacts(
+        self,
+    ) -> tuple[npt.NDArray[np.int64], npt.NDArray[np.int64], npt.NDArray[np.int32]]: ...
+    def graph(
+        self,
+    ) -> tuple[
+        npt.NDArray[np.float64],
+        npt.NDArray[np.float64],
+        npt.NDArray[np.uint8],
+        npt.NDArray[np.int64],
+        npt.NDArray[np.float64],
+    ]: ...
+    def pathgraph(
+        self,
+    ) -> tuple[
+        npt.NDArray[np.int64],
+        npt.NDArray[np.int64],
+        npt.NDArray[np.float64],
+        npt.NDArray[np.int64],
+        npt.NDArray[np.int64],
+        npt.NDArray[np.int64],
+        npt.NDArray[np.int32],
+        npt.NDArray[np.int64],
+        npt.NDArray[np.int32],
+        npt.NDArray[np.bool_],
+    ]: ...
+    def prune(self, bay: float) -> SkeletonCore: ...
+    def holes(self) -> int: ...
+    def free_components(self) -> int: ...
+
+def skeleton_compute(
+    labels: npt.NDArray[np.int32], connectivity: str, algorithm: str, parallel: bool
+) -> SkeletonCore: ...
+
 # --- shape ---
 
 @final

@@ -1,0 +1,10 @@
+"""The digital skeleton of free space: SKEL-1, SKEL-2, SKEL-3, ridge-following, the skeletal
+graph and the pathgraph (Rowat 1979, chapter V.2-V.3).
+
+The entry point is :func:`skeleton`; see ``docs/skeleton.md``.
+"""
+
+from utak.skel.api import Skeleton, skeleton
+from utak.skel.graphs import PathGraph, SkeletalGraph
+
+__all__ = ["PathGraph", "SkeletalGraph", "Skeleton", "skeleton"]

@@ -8,5 +8,6 @@ from utak._core import ActionResult, RetinalImpression, __version__
 from utak.skel import skeleton, Skeleton
 from utak.tabletop import Tabletop
 from utak.world import World, WorldError, WorldObject
+from utak import shape
 
 __all__ = ["ActionResult", "RetinalImpression", "Tabletop", "World", "WorldError", "WorldObject", "__version__"]

@@ -147,6 +147,12 @@ impl Planner {
         let sk = FeatureSkeleton::from_features(&screen, features.clone(), 0.35);
         Planner::build(screen, features, Box::new(sk))
     }
+    /// Prepare a screen with the thesis's SKEL-3 skeleton ([`crate::skeletal::ThesisSkeleton`]).
+    pub fn thesis(screen: impl Into<Arc<Screen>>) -> Result<Planner> {
+        let screen = screen.into();
+        let sk = crate::skeletal::ThesisSkeleton::new(&screen)?;
+        Planner::with_skeleton(screen, Box::new(sk))
+    }
     /// Prepare a screen with any skeleton.
     pub fn with_skeleton(screen: impl Into<Arc<Screen>>, skel: Box<dyn Skeletal>) -> Result<Planner> {
         let screen = screen.into();

@@ -118,3 +118,75 @@ impl Skeletal for FeatureSkeleton {
         }
     }
 }
+
+/// The thesis's skeleton (SKEL-3 on the 8-connected network, V.2.4-V.2.5) from
+/// `utak-skeleton`, seen as cells: a cell is skeletal when a vertex of the skeletal graph
+/// (a ridge cell at its centre, or a constructed ridge point on one of its edges) touches it.
+///
+/// ```
+/// use utak_shape::{screen::{Screen, Window}, skeletal::{ThesisSkeleton, Skeletal}};
+/// let scr = Screen::from_polygons(&[], Window::bounds(0.0, 0.0, 9.0, 5.0, 1.0)).unwrap();
+/// let sk = ThesisSkeleton::new(&scr).unwrap();
+/// assert!(sk.is_skeletal(scr.index(4, 2)));
+/// assert_eq!(sk.quench(scr.index(4, 2)), 3.0);
+/// ```
+#[derive(Clone, Debug)]
+pub struct ThesisSkeleton {
+    /// The skeleton itself.
+    pub skeleton: utak_skeleton::Skeleton,
+    mask: Vec<bool>,
+    w: usize,
+    h: usize,
+}
+
+impl ThesisSkeleton {
+    /// Compute SKEL-3 of a screen (each obstacle cell labelled with its first object, the
+    /// verge as object 1).
+    pub fn new(scr: &Screen) -> crate::Result<ThesisSkeleton> {
+        let (w, h) = (scr.width(), scr.height());
+        let (cells, sets) = scr.label_sets();
+        let labels: Vec<i32> = cells.iter().map(|&c| if c == 0 { 0 } else { sets[c as usize][0] as i32 + 1 }).collect();
+        let sk = utak_skeleton::Skeleton::compute_labels(&labels, w, h, utak_skeleton::Options::default()).map_err(crate::ShapeError)?;
+        let mut mask = vec![false; w * h];
+        for p in &sk.graph.pos {
+            let (x, y) = (p[0], p[1]);
+            for i in [x.floor(), x.ceil()] {
+                for j in [y.floor(), y.ceil()] {
+                    if i >= 0.0 && j >= 0.0 && (i as usize) < w && (j as usize) < h {
+                        let c = j as usize * w + i as usize;
+                        mask[c] = scr.is_free(c);
+                    }
+                }
+            }
+        }
+        Ok(ThesisSkeleton { skeleton: sk, mask, w, h })
+    }
+}
+
+impl Skeletal for ThesisSkeleton {
+    fn dims(&self) -> (usize, usize) {
+        (self.w, self.h)
+    }
+    fn quench(&self, idx: usize) -> f64 {
+        self.skeleton.height((idx % self.w) as i64, (idx / self.w) as i64)
+    }
+    fn is_skeletal(&self, idx: usize) -> bool {
+        self.mask[idx]
+    }
+    fn contacts(&self, idx: usize, out: &mut Vec<(i64, i64)>) {
+        let g = &self.skeleton.grid;
+        let (i, j) = ((idx % self.w) as i64, (idx / self.w) as i64);
+        for (di, dj) in [(0, 0), (1, 0), (-1, 0), (0, 1), (0, -1)] {
+            let p = g.index(i + di, j + dj);
+            if !g.is_free(p) {
+                continue;
+            }
+            for &c in self.skeleton.contacts.get(p) {
+                let xy = g.coords(c as usize);
+                if !out.contains(&xy) {
+                    out.push(xy);
+                }
+            }
+        }
+    }
+}

@@ -3,14 +3,13 @@ use crate::common::*;
 use utak_shape::pathfind::{Planner, Query};
 use utak_shape::visibility::shortest_path;
 
-#[test]
-fn best_of_k_routes_matches_the_exact_shortest_path() {
+fn best_of_k_routes(thesis: bool) {
     let mut hits = 0;
     for seed in 0..12u64 {
         let size = 60.0;
         let objs = clutter(seed, 14, size);
         let scr = screen(&objs, size, 2.0);
-        let planner = Planner::new(scr.clone());
+        let planner = if thesis { Planner::thesis(scr.clone()).unwrap() } else { Planner::new(scr.clone()) };
         let mut rng = Rng(seed + 1000);
         for _ in 0..3 {
             let (s, g) = (free_point(&mut rng, &scr, size, 1.0), free_point(&mut rng, &scr, size, 1.0));
@@ -53,4 +52,14 @@ fn best_of_k_routes_matches_the_exact_shortest_path() {
         }
     }
     assert!(hits >= 30, "only {hits} of 36 queries found the exact shortest path's class");
+}
+
+#[test]
+fn best_of_k_routes_matches_the_exact_shortest_path_feature_skeleton() {
+    best_of_k_routes(false);
+}
+
+#[test]
+fn best_of_k_routes_matches_the_exact_shortest_path_thesis_skeleton() {
+    best_of_k_routes(true);
 }

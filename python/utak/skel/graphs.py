@@ -50,7 +50,7 @@ class SkeletalGraph:
     def to_networkx(self) -> Any:
         """The graph as ``networkx.Graph``: node attrs 'pos' (x, y), 'quench', 'kind';
         edge attrs 'length' and 'cells' (the two ridge points it joins, as (x, y))."""
-        import networkx as nx
+        import networkx as nx  # type: ignore[import-untyped]
 
         g = nx.Graph()
         pos = [tuple(p) for p in self.pos.tolist()]
@@ -128,7 +128,7 @@ class PathGraph:
         junctions, and a chain may return to its junction): node attrs 'pos', 'quench',
         'kind' ('junction', 'end', 'isolated' or 'cycle'); edge attrs 'length', 'left',
         'right' (tuples of objects), 'points' (float64 (k, 2) of the chain), 'inter_object'."""
-        import networkx as nx
+        import networkx as nx  # type: ignore[import-untyped]
 
         g = nx.MultiGraph()
         deg = self.degrees().tolist()

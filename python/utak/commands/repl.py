@@ -1,0 +1,102 @@
+"""``utak repl``: a TABLETOP session in the command language of the thesis's A.1.
+
+Interactive (line editing and history through readline) when standard input is a terminal;
+otherwise, or with ``--script``, it runs the commands of a script (or of a transcript) and
+writes the transcript to standard output or ``--transcript OUT``.
+
+Exit codes: 0 every command was well formed, 2 some were not (the session went on past them)
+or the world could not be loaded.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+from utak.repl import HELP, Session, run_script, script_lines, transcript_options
+from utak.tabletop import MODES
+
+HISTORY = Path(os.environ.get("UTAK_HISTORY", Path.home() / ".utak_history"))
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "repl",
+        help="steer Utak by hand with the TABLETOP command language (A.1)",
+        description="A TABLETOP session: (SLIDE 5.0 NE), (HOLD), (PUSHTO 6.0 N), (TURN PI/2), "
+        "(TURND -30), (LETGO), (WORLD 3), (THLOOK), (TABLETOP). Reads a script from --script "
+        "or piped standard input and writes a transcript that replays exactly.",
+    )
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("world", nargs="?", help="a world file (or a predefined number 0-8)")
+    where.add_argument("--world", dest="world_n", type=int, metavar="N", help="predefined world 0-8 (default 7)")
+    p.add_argument("--script", metavar="FILE", help="commands to run, one a line ('-' for standard input)")
+    p.add_argument("--transcript", metavar="OUT", help="write the session's transcript here")
+    p.add_argument("--mode", default="digital", choices=MODES, help="collision mode (default digital)")
+    p.add_argument("--epsilon", type=float, default=0.01, help="back-off distance of halted motions")
+    p.set_defaults(run=run)
+
+
+def _world(args: argparse.Namespace) -> int | str:
+    if args.world_n is not None:
+        if not 0 <= args.world_n <= 8:
+            raise ValueError(f"--world {args.world_n}: predefined worlds are 0 to 8")
+        return args.world_n
+    return args.world if args.world is not None else 7
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.script is None and sys.stdin.isatty():
+        return _interactive(Session(_world(args), mode=args.mode, epsilon=args.epsilon), args.transcript)
+    text = sys.stdin.read() if args.script in (None, "-") else Path(args.script).read_text(encoding="utf-8")
+    world: int | str = _world(args)
+    if text.startswith("; utak repl transcript") and args.world is None and args.world_n is None:
+        # Replaying a transcript: start from the world its header names.
+        world = transcript_options(text)["world"]
+    session = Session(world, mode=args.mode, epsilon=args.epsilon)
+    out = "\n".join(run_script(session, script_lines(text))) + "\n"
+    if args.transcript:
+        Path(args.transcript).write_text(out, encoding="utf-8")
+    else:
+        sys.stdout.write(out)
+    return 2 if session.errors else 0
+
+
+def _interactive(session: Session, transcript: str | None) -> int:
+    try:
+        import readline
+    except ImportError:  # pragma: no cover - platforms without readline
+        readline = None  # type: ignore[assignment]
+    if readline is not None:
+        try:
+            readline.read_history_file(HISTORY)
+        except OSError:
+            pass
+    log = [session.header(), session.state()]
+    print(session.state())
+    print("; (HELP) lists the commands; (QUIT) or end-of-file ends the session")
+    try:
+        while not session.done:
+            try:
+                line = input("* ")
+            except EOFError:
+                print()
+                break
+            if not line.strip():
+                continue
+            out = session.execute(line) if line.strip().upper() != "HELP" else HELP
+            print(out)
+            log += [f"* {line.strip()}", out]
+    except KeyboardInterrupt:
+        print()
+    finally:
+        if readline is not None:
+            try:
+                readline.write_history_file(HISTORY)
+            except OSError:
+                pass
+        if transcript:
+            Path(transcript).write_text("\n".join(log) + "\n", encoding="utf-8")
+    return 0

@@ -1,0 +1,460 @@
+"""The TABLETOP command language (thesis A.1) and the session display of figures III.14-15.
+
+A session reads commands such as ``(SLIDE 5.0 NE)`` and after each one prints what the
+thesis's TABLETOP printed: the TABLE with ``*`` for Utak, the 3x3 squares around him (the
+centre shows OVERLAY), the response with the achieved amounts, the retinal impression laid
+out like figure I.3(b), and the tactile impression.
+
+Grammar (case-insensitive; one command per line; ``;`` starts a comment)::
+
+    (SLIDE distance orientation)     alias (ROLL ...)
+    (HOLD) | (HOLD orientation) | (HOLD colour)
+    (LETGO)
+    (PUSHTO distance orientation)    alias (PUSH ...)
+    (TURN radians)                   radians: a number, PI, PI/2, -PI, PI/n, -PI/n
+    (TURND degrees)
+    (WORLD n)                        n: a predefined world 0-8
+    (THLOOK)                         the retinal and tactile impressions
+    (TABLETOP)                       the TABLE and the 3x3 squares around Utak
+    (HELP) | (QUIT)
+
+``distance`` is a number (negative moves backwards); ``orientation`` a compass word
+(N NE E SE S SW W NW) or a number of radians clockwise from north. A.1 asks for numbers with
+a decimal point; integers are accepted too.
+
+A transcript is the text a session prints with each command echoed after ``* ``; replaying
+its commands (:func:`replay`) reproduces it exactly, so sessions can be diffed.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from utak import _core
+from utak.tabletop import Tabletop
+from utak.world import World
+
+COMPASS = ("N", "NE", "E", "SE", "S", "SW", "W", "NW")
+ACTIONS = ("SLIDE", "HOLD", "LETGO", "PUSHTO", "TURN", "TURND")
+VERBS = ACTIONS + ("WORLD", "THLOOK", "TABLETOP", "HELP", "QUIT")
+ALIASES = {"ROLL": "SLIDE", "PUSH": "PUSHTO"}
+PREDEFINED = 9
+
+_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+_PI = re.compile(r"([+-]?)PI(?:/(.+))?")
+
+HELP = """commands (case-insensitive):
+  (SLIDE distance orientation)  (ROLL ...)    move free Utak
+  (HOLD) (HOLD NE) (HOLD A)                   grasp an adjacent movable object
+  (LETGO)                                     release it
+  (PUSHTO distance orientation)               move Utak and the held object
+  (TURN radians) (TURN PI/2)  (TURND degrees) turn them, positive clockwise
+  (WORLD n)                                   load predefined world 0-8
+  (THLOOK)  (TABLETOP)                        show the impressions / the TABLE
+  (QUIT)
+orientation: N NE E SE S SW W NW or radians clockwise from north"""
+
+
+class CommandError(ValueError):
+    """A malformed command; the message is one line naming what is wrong."""
+
+
+@dataclass(frozen=True)
+class Command:
+    """One parsed command.
+
+    ``verb`` is the canonical name (aliases resolved); ``args`` the parsed arguments
+    (floats in radians or squares, a world number, or a HOLD selector); ``text`` the command
+    as written back in canonical form.
+    """
+
+    verb: str
+    args: tuple[Any, ...]
+    text: str
+
+
+def _number(tok: str, verb: str, what: str) -> float:
+    if not _NUMBER.fullmatch(tok):
+        raise CommandError(f"{verb}: {what} {tok!r} is not a number")
+    v = float(tok)
+    if not math.isfinite(v):
+        raise CommandError(f"{verb}: {what} {tok!r} is not finite")
+    return v
+
+
+def _orientation(tok: str, verb: str) -> float:
+    up = tok.upper()
+    if up in COMPASS:
+        return COMPASS.index(up) * math.pi / 4
+    if not _NUMBER.fullmatch(tok):
+        raise CommandError(
+            f"{verb}: orientation {tok!r} is not a compass word (N NE E SE S SW W NW) or a number of radians"
+        )
+    return _number(tok, verb, "orientation")
+
+
+def _radians(tok: str, verb: str) -> float:
+    m = _PI.fullmatch(tok.upper())
+    if m:
+        sign = -1.0 if m.group(1) == "-" else 1.0
+        if m.group(2) is None:
+            return sign * math.pi
+        d = _number(m.group(2), verb, "divisor of PI")
+        if d == 0:
+            raise CommandError(f"{verb}: {tok!r} divides PI by zero")
+        return sign * math.pi / d
+    if not _NUMBER.fullmatch(tok):
+        raise CommandError(f"{verb}: angle {tok!r} is not a number of radians, PI or PI/n")
+    return _number(tok, verb, "angle")
+
+
+def _arity(verb: str, args: list[str], n: int, usage: str) -> None:
+    if len(args) != n:
+        got = "nothing" if not args else " ".join(args)
+        raise CommandError(f"{verb}: takes {usage}, got {got}")
+
+
+def parse(line: str) -> Command:
+    """Parse one command of the TABLETOP command language.
+
+    Parameters
+    ----------
+    line : str
+        A command such as ``"(SLIDE 5.0 NE)"``; case-insensitive, surrounding blanks and a
+        trailing ``;`` comment ignored.
+
+    Returns
+    -------
+    Command
+        The verb (aliases resolved), the parsed arguments, and the canonical text.
+
+    Raises
+    ------
+    CommandError
+        A one-line message naming what is wrong (unbalanced parentheses, an unknown command,
+        a wrong number of arguments, a bad number, orientation or colour).
+
+    Notes
+    -----
+    Orientations are compass words or radians clockwise from north; angles for ``TURN`` are
+    radians or ``PI``, ``PI/2``, ``-PI/n``; ``TURND`` takes degrees. ``HOLD`` takes an
+    optional compass word (the adjacent square to grasp) or colour letter.
+
+    References
+    ----------
+    Rowat (1979), appendix A.1 (TABLETOP user's manual); figure III.14.
+
+    Examples
+    --------
+    >>> parse("(roll 5.0 ne)")
+    Command(verb='SLIDE', args=(5.0, 0.7853981633974483), text='(SLIDE 5.0 NE)')
+    >>> parse("(TURN PI/2)").args
+    (1.5707963267948966,)
+    >>> parse("(SLIDE 5.0)")
+    Traceback (most recent call last):
+    ...
+    utak.repl.CommandError: SLIDE: takes a distance and an orientation, got 5.0
+    """
+    s = line.split(";", 1)[0].strip()
+    if not s:
+        raise CommandError("empty command")
+    if not s.startswith("("):
+        raise CommandError(f"commands are written in parentheses, e.g. (SLIDE 5.0 NE); got {s!r}")
+    if s.count("(") != 1 or s.count(")") != 1 or not s.endswith(")"):
+        raise CommandError(f"unbalanced or nested parentheses in {s!r}")
+    words = s[1:-1].split()
+    if not words:
+        raise CommandError("empty command ()")
+    verb, args = words[0].upper(), words[1:]
+    verb = ALIASES.get(verb, verb)
+    if verb not in VERBS:
+        raise CommandError(f"unknown command {words[0]!r} (try (HELP))")
+    if verb in ("SLIDE", "PUSHTO"):
+        _arity(verb, args, 2, "a distance and an orientation")
+        d = _number(args[0], verb, "distance")
+        o = _orientation(args[1], verb)
+        return Command(verb, (d, o), f"({verb} {args[0]} {args[1].upper()})")
+    if verb == "HOLD":
+        if not args:
+            return Command(verb, (None,), "(HOLD)")
+        _arity(verb, args, 1, "nothing, an orientation or a colour letter")
+        up = args[0].upper()
+        if up in COMPASS:
+            return Command(verb, (up,), f"(HOLD {up})")
+        if len(up) == 1 and "A" <= up <= "Z" and up != "B":
+            return Command(verb, (up,), f"(HOLD {up})")
+        try:
+            return Command(verb, (_orientation(args[0], verb),), f"(HOLD {args[0]})")
+        except CommandError:
+            raise CommandError(
+                f"HOLD: {args[0]!r} is neither a compass word, a number of radians nor a colour letter A-Z other than B"
+            ) from None
+    if verb == "TURN":
+        _arity(verb, args, 1, "an angle in radians (a number, PI, PI/2)")
+        return Command(verb, (_radians(args[0], verb),), f"(TURN {args[0].upper()})")
+    if verb == "TURND":
+        _arity(verb, args, 1, "an angle in degrees")
+        return Command(verb, (_number(args[0], verb, "angle"),), f"(TURND {args[0]})")
+    if verb == "WORLD":
+        _arity(verb, args, 1, f"a world number 0-{PREDEFINED - 1}")
+        if not re.fullmatch(r"\d+", args[0]) or not 0 <= int(args[0]) < PREDEFINED:
+            raise CommandError(f"WORLD: {args[0]!r} is not a predefined world 0-{PREDEFINED - 1}")
+        return Command(verb, (int(args[0]),), f"(WORLD {int(args[0])})")
+    _arity(verb, args, 0, "no arguments")
+    return Command(verb, (), f"({verb})")
+
+
+def lisp_number(x: float) -> str:
+    """A number as TABLETOP prints it: six significant digits, always with a decimal point.
+
+    Examples
+    --------
+    >>> lisp_number(3 * 2 ** 0.5), lisp_number(math.pi / 4), lisp_number(1.0), lisp_number(-0.0)
+    ('4.24264', '0.785398', '1.0', '0.0')
+    """
+    if x == 0:
+        return "0.0"
+    s = f"{x:.6g}"
+    return s if any(c in s for c in ".en") else s + ".0"
+
+
+# The retina laid out like figure I.3(b): one text cell per band of the window, the bands
+# being the rows/columns of the finest fields there (4 4 2 2 1x8 2 2 4 4 squares).
+_BANDS = np.array([0, 4, 8, 10, 12, 13, 14, 15, 16, 17, 18, 19, 20, 22, 24, 28])
+
+
+def _field_ids() -> np.ndarray:
+    ids = np.full((32, 32), -1, dtype=np.int64)
+    for k, (dx, dy, size) in enumerate(_core.retinal_fields().tolist()):
+        ids[dy + 15 : dy + 15 + size, dx + 15 : dx + 15 + size] = k
+    return ids
+
+
+_IDS = _field_ids()
+_BAND_IDS = _IDS[np.ix_(_BANDS, _BANDS)]
+# A field's graylevel is written once, in its north-west band cell (as in figure I.3(b)).
+_SHOW = np.ones_like(_BAND_IDS, dtype=bool)
+_SHOW[:-1, :] &= _BAND_IDS[:-1, :] != _BAND_IDS[1:, :]
+_SHOW[:, 1:] &= _BAND_IDS[:, 1:] != _BAND_IDS[:, :-1]
+
+
+def format_retina(impression: _core.RetinalImpression) -> str:
+    """The retinal impression as text, laid out like figure I.3(b).
+
+    One text cell per band (4 4 2 2 1 1 1 1 1 1 1 1 2 2 4 4 squares across and up), north
+    up; each field's graylevel is written once, in its north-west cell. Utak's own square,
+    the south-west of the central four, shows 7.
+
+    References
+    ----------
+    Rowat (1979), III.2.2 and figure I.3(b).
+
+    Examples
+    --------
+    >>> t = Tabletop(World.predefined(7))
+    >>> lines = format_retina(t.retina()).splitlines()
+    >>> len(lines), lines[8][2 * 7]     # Utak: row 8 from the top, column 7, two characters a cell
+    (16, '7')
+    """
+    shown = impression.levels[_BAND_IDS]
+    cells = np.where(_SHOW, shown.astype(str), " ")
+    return "\n".join(" ".join(row).rstrip() for row in cells[::-1])
+
+
+def format_neighbourhood(t: Tabletop) -> str:
+    """The 3x3 TABLE squares around Utak, north up; the centre shows OVERLAY (III.1.2.1)."""
+    n = dict(zip(COMPASS, t.tactile()))
+    rows = ((n["NW"], n["N"], n["NE"]), (n["W"], t.overlay, n["E"]), (n["SW"], n["S"], n["SE"]))
+    return "\n".join(" ".join(r) for r in rows)
+
+
+def format_tactile(t: Tabletop) -> str:
+    """The tactile impression: ``N:c NE:c ...`` in the order N NE E SE S SW W NW."""
+    return "tactile: " + " ".join(f"{d}:{c}" for d, c in zip(COMPASS, t.tactile()))
+
+
+def format_table(t: Tabletop) -> str:
+    """The TABLE north up, squares separated by blanks, ``*`` for Utak."""
+    return "\n".join(" ".join(row) for row in t.render_ascii().splitlines())
+
+
+def format_response(cmd: Command, r: _core.ActionResult, t: Tabletop) -> str:
+    """The response line: ``> OK``, ``> HIT!`` or ``> NIL`` and the achieved amounts."""
+    if r.response == "NIL":
+        return "> NIL"
+    if cmd.verb in ("SLIDE", "PUSHTO"):
+        return f"> {r.response} ({lisp_number(r.achieved)} {lisp_number(r.direction)})"
+    if cmd.verb == "TURN":
+        return f"> {r.response} ({lisp_number(r.achieved)})"
+    if cmd.verb == "TURND":
+        return f"> {r.response} ({lisp_number(math.degrees(r.achieved))})"
+    if cmd.verb == "HOLD":
+        return f"> {r.response} (HOLDING {r.object})"
+    return f"> {r.response}"
+
+
+class Session:
+    """A TABLETOP session: executes commands and returns what TABLETOP prints for each.
+
+    Parameters
+    ----------
+    world : World, int or str
+        The starting world (predefined number or path).
+    mode, epsilon
+        Passed to :class:`utak.Tabletop`.
+
+    References
+    ----------
+    Rowat (1979), A.1 and the session of figure III.14.
+
+    Examples
+    --------
+    >>> s = Session(7)
+    >>> out = s.execute("(slide 1 n)")
+    >>> [line for line in out.splitlines() if line.startswith(">")]
+    ['> OK (1.0 0.0)']
+    >>> s.execute("(SLIDE far N)")
+    "> ERROR SLIDE: distance 'far' is not a number"
+    """
+
+    def __init__(self, world: World | int | str = 7, mode: str = "digital", epsilon: float = 0.01) -> None:
+        self.source = str(world) if isinstance(world, (int, str)) else world.name
+        self.mode, self.epsilon = mode, epsilon
+        self.tabletop = Tabletop(world, mode=mode, epsilon=epsilon)
+        self.errors = 0
+        self.done = False
+
+    def header(self) -> str:
+        """Transcript header: the world and the options (read back by :func:`replay`)."""
+        return (
+            f"; utak repl transcript\n; world: {self.source}\n"
+            f"; mode: {self.mode}\n; epsilon: {self.epsilon!r}\n"
+            f"; {self.tabletop.world.name}" + (f" -- task: {self.tabletop.world.task}" if self.tabletop.world.task else "")
+        )
+
+    def state(self) -> str:
+        """The full display: TABLE, 3x3, retinal and tactile impressions."""
+        return "\n".join((self.look_table(), self.look_senses()))
+
+    def look_table(self) -> str:
+        return format_table(self.tabletop) + "\n\n" + format_neighbourhood(self.tabletop)
+
+    def look_senses(self) -> str:
+        return "retinal impression:\n" + format_retina(self.tabletop.retina()) + "\n" + format_tactile(self.tabletop)
+
+    def execute(self, line: str) -> str:
+        """Run one command line; return what TABLETOP prints (an error is one line and
+        changes nothing)."""
+        try:
+            cmd = parse(line)
+        except CommandError as e:
+            self.errors += 1
+            return f"> ERROR {e}"
+        try:
+            return self._run(cmd)
+        except ValueError as e:
+            self.errors += 1
+            return f"> ERROR {cmd.verb}: {e}"
+
+    def _run(self, cmd: Command) -> str:
+        t = self.tabletop
+        if cmd.verb == "HELP":
+            return HELP
+        if cmd.verb == "QUIT":
+            self.done = True
+            return "> OK"
+        if cmd.verb == "THLOOK":
+            return self.look_senses()
+        if cmd.verb == "TABLETOP":
+            return self.look_table()
+        if cmd.verb == "WORLD":
+            self.tabletop = Tabletop(World.predefined(cmd.args[0]), mode=self.mode, epsilon=self.epsilon)
+            w = self.tabletop.world
+            task = f"\n; task (read by the user, not Utak!): {w.task}" if w.task else ""
+            return f"; world {cmd.args[0]}: {w.name}{task}\n" + self.state_with("> OK")
+        r = self.act(cmd)
+        return self.state_with(format_response(cmd, r, t))
+
+    def act(self, cmd: Command) -> _core.ActionResult:
+        """Apply an action command to the tabletop and return the action's result."""
+        t = self.tabletop
+        if cmd.verb == "SLIDE":
+            return t.slide(*cmd.args)
+        if cmd.verb == "PUSHTO":
+            return t.pushto(*cmd.args)
+        if cmd.verb == "HOLD":
+            return t.hold(cmd.args[0])
+        if cmd.verb == "LETGO":
+            return t.letgo()
+        if cmd.verb == "TURN":
+            return t.turn(cmd.args[0])
+        if cmd.verb == "TURND":
+            return t.turnd(cmd.args[0])
+        raise CommandError(f"{cmd.verb} is not an action")
+
+    def state_with(self, response: str) -> str:
+        return "\n".join((self.look_table(), response, self.look_senses()))
+
+
+def script_lines(text: str) -> Iterator[str]:
+    """The command lines of a script or a transcript.
+
+    A transcript's commands are its lines starting with ``* `` (everything else is output);
+    in a plain script every line that is not blank or a ``;`` comment is a command.
+    """
+    lines = text.splitlines()
+    transcript = any(line.startswith("; utak repl transcript") for line in lines[:1])
+    for line in lines:
+        if transcript:
+            if line.startswith("* "):
+                yield line[2:]
+        elif line.strip() and not line.lstrip().startswith(";"):
+            yield line.strip()
+
+
+def transcript_options(text: str) -> dict[str, Any]:
+    """``world``, ``mode`` and ``epsilon`` from a transcript's header (defaults if absent)."""
+    opts: dict[str, Any] = {"world": "7", "mode": "digital", "epsilon": 0.01}
+    for line in text.splitlines()[:5]:
+        for key in ("world", "mode", "epsilon"):
+            if line.startswith(f"; {key}: "):
+                value = line[len(key) + 4 :].strip()
+                opts[key] = float(value) if key == "epsilon" else value
+    return opts
+
+
+def run_script(session: Session, commands: Iterable[str]) -> Iterator[str]:
+    """Execute commands in order, yielding the transcript: the header, the starting state,
+    then each command echoed after ``* `` and its output. Stops after ``(QUIT)``."""
+    yield session.header()
+    yield session.state()
+    for line in commands:
+        yield f"* {line}"
+        yield session.execute(line)
+        if session.done:
+            break
+
+
+def transcript(world: World | int | str, commands: Iterable[str], mode: str = "digital", epsilon: float = 0.01) -> str:
+    """The full transcript of a scripted session.
+
+    Examples
+    --------
+    >>> text = transcript(7, ["(HOLD)", "(PUSHTO 2.0 N)"])
+    >>> [l for l in text.splitlines() if l.startswith(("* ", "> "))]
+    ['* (HOLD)', '> OK (HOLDING L)', '* (PUSHTO 2.0 N)', '> OK (2.0 0.0)']
+    """
+    return "\n".join(run_script(Session(world, mode=mode, epsilon=epsilon), commands)) + "\n"
+
+
+def replay(text: str) -> str:
+    """Replay a transcript's commands from its header's world and options; the result equals
+    the transcript when the simulation is unchanged (sessions are deterministic)."""
+    o = transcript_options(text)
+    return transcript(o["world"], script_lines(text), mode=o["mode"], epsilon=o["epsilon"])

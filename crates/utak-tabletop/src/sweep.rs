@@ -207,24 +207,44 @@ impl Tabletop {
         (best <= d).then_some(best)
     }
 
+    /// The Cartesian obstacle pieces whose box meets `b`, with their boxes: gathered once per
+    /// motion, then filtered per triangle and chunk.
+    fn gather_pieces(&self, b: Aabb, skip: Option<usize>) -> Vec<([P2; 3], Aabb)> {
+        let mut out = Vec::new();
+        self.cartesian_pieces(b, skip, |p| out.push(([p[0], p[1], p[2]], Aabb::of(p))));
+        out
+    }
+
     /// First contact of body `k` translating along `u` with the Cartesian obstacles.
     pub(crate) fn body_translate_exact(&self, k: usize, u: P2, d: f64) -> Option<f64> {
         let body = &self.bodies[k];
+        let swept = |b: Aabb| b.union(Aabb { x0: b.x0 + u.x * d, x1: b.x1 + u.x * d, y0: b.y0 + u.y * d, y1: b.y1 + u.y * d });
+        let pieces = self.gather_pieces(swept(body.aabb()), Some(k));
         let mut best = f64::INFINITY;
         for tri in body.triangles() {
-            let tb = Aabb::of(&tri);
-            let moved = Aabb::of(&tri.map(|v| v + u * d));
-            self.cartesian_pieces(tb.union(moved), Some(k), |piece| {
-                if let Some(t) = contact::translate(&tri, piece, u) {
-                    best = best.min(t);
+            let tb = swept(Aabb::of(&tri));
+            for (piece, pb) in &pieces {
+                if tb.meets(*pb) {
+                    if let Some(t) = contact::translate(&tri, piece, u) {
+                        best = best.min(t);
+                    }
                 }
-            });
+            }
         }
         (best <= d).then_some(best)
     }
 
     /// First contact angle of body `k` turning with the Cartesian obstacles.
     pub(crate) fn body_rotate_exact(&self, k: usize, pivot: P2, phi: f64, cw: bool) -> Option<f64> {
-        self.rotate_scan(k, pivot, phi, cw, |_, tb, out| self.cartesian_pieces(tb, Some(k), |p| out(p)))
+        let r_max = self.bodies[k].current().iter().map(|&v| (v - pivot).norm()).fold(0.0, f64::max);
+        let disk = Aabb { x0: pivot.x - r_max, x1: pivot.x + r_max, y0: pivot.y - r_max, y1: pivot.y + r_max };
+        let pieces = self.gather_pieces(disk, Some(k));
+        self.rotate_scan(k, pivot, phi, cw, |_, tb, out| {
+            for (piece, pb) in &pieces {
+                if tb.meets(*pb) {
+                    out(piece);
+                }
+            }
+        })
     }
 }

@@ -34,18 +34,24 @@ fn grid<'py, T: numpy::Element>(py: Python<'py>, v: Vec<T>, w: usize, h: usize) 
 #[pyclass(name = "ShapeScreen", module = "utak._core", frozen)]
 pub struct PyScreen {
     screen: Arc<Screen>,
-    planner: OnceLock<Planner>,
+    planner: OnceLock<Result<Planner, String>>,
+    thesis: bool,
 }
 
 impl PyScreen {
-    fn planner(&self, py: Python<'_>) -> &Planner {
-        if let Some(p) = self.planner.get() {
-            return p;
-        }
-        let scr = self.screen.clone();
-        let p = py.detach(move || Planner::new(scr));
-        let _ = self.planner.set(p);
-        self.planner.get().expect("just set")
+    fn planner(&self, py: Python<'_>) -> PyResult<&Planner> {
+        let p = self.planner.get_or_init(|| {
+            // Built holding the GIL: a second thread waiting on the OnceLock must not hold it
+            // while this one waits to take it back.
+            let _ = py;
+            let scr = self.screen.clone();
+            if self.thesis {
+                Planner::thesis(scr).map_err(|e| e.to_string())
+            } else {
+                Ok(Planner::new(scr))
+            }
+        });
+        p.as_ref().map_err(|e| PyValueError::new_err(e.clone()))
     }
 }
 
@@ -122,7 +128,7 @@ impl PyRoute {
 impl PyScreen {
     /// Project named polygons (and optionally a verge) through a window.
     #[new]
-    #[pyo3(signature = (names, polygons, origin, width, height, rotation, resolution, verge=None))]
+    #[pyo3(signature = (names, polygons, origin, width, height, rotation, resolution, verge=None, skeleton="skel3"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -134,7 +140,13 @@ impl PyScreen {
         rotation: f64,
         resolution: f64,
         verge: Option<PyReadonlyArray2<'_, f64>>,
+        skeleton: &str,
     ) -> PyResult<Self> {
+        let thesis = match skeleton {
+            "skel3" => true,
+            "feature" => false,
+            other => return Err(PyValueError::new_err(format!("skeleton={other:?}: choose \"skel3\" (the thesis's) or \"feature\""))),
+        };
         if names.len() != polygons.len() {
             return Err(PyValueError::new_err(format!("{} names but {} polygons", names.len(), polygons.len())));
         }
@@ -156,7 +168,7 @@ impl PyScreen {
                 None => Screen::from_polygons(&objs, win),
             })
             .map_err(err)?;
-        Ok(PyScreen { screen: Arc::new(screen), planner: OnceLock::new() })
+        Ok(PyScreen { screen: Arc::new(screen), planner: OnceLock::new(), thesis })
     }
     /// (W, H) in cells.
     #[getter]
@@ -192,21 +204,21 @@ impl PyScreen {
     }
     /// (H, W) bool: the skeletal cells the planner searches.
     fn skeleton<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<bool>>> {
-        let p = self.planner(py);
+        let p = self.planner(py)?;
         let v: Vec<bool> = (0..self.screen.width() * self.screen.height()).map(|c| p.is_node(c)).collect();
         grid(py, v, self.screen.width(), self.screen.height())
     }
     /// (H, W) float64: the quench (distance to the nearest obstacle cell centre), world units.
     fn quench<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let p = self.planner(py);
+        let p = self.planner(py)?;
         let cs = self.screen.window.cell_size();
         let v: Vec<f64> = p.features.sqd.iter().map(|&d| (d as f64).sqrt() * cs).collect();
         grid(py, v, self.screen.width(), self.screen.height())
     }
     /// Number of holes (obstacle components not touching the window's edge).
     #[getter]
-    fn holes(&self, py: Python<'_>) -> usize {
-        self.planner(py).cuts.holes.len()
+    fn holes(&self, py: Python<'_>) -> PyResult<usize> {
+        Ok(self.planner(py)?.cuts.holes.len())
     }
     /// Skeletal path-finding (V.3).
     #[pyo3(signature = (start, goal, k=1, radius=0.0, tighten="exact"))]
@@ -217,7 +229,7 @@ impl PyScreen {
             "none" => Tighten::None,
             other => return Err(PyValueError::new_err(format!("tighten={other:?}: choose \"exact\", \"thesis\" or \"none\""))),
         };
-        let p = self.planner(py);
+        let p = self.planner(py)?;
         let q = Query::new(P2::new(start.0, start.1), P2::new(goal.0, goal.1)).k(k).radius(radius).tighten(t);
         let routes = py.detach(|| p.find(&q)).map_err(err)?;
         Ok(routes.into_iter().map(|inner| PyRoute { inner }).collect())
@@ -260,9 +272,14 @@ impl PyScreen {
         r.map(|(p, l)| Ok((points_array(py, &p)?, l))).transpose()
     }
     /// Maximal empty circles (V.4.2), largest first: (x, y, radius) each.
-    fn maximal_circles(&self, py: Python<'_>) -> Vec<(f64, f64, f64)> {
-        let p = self.planner(py);
-        findspace::maximal_circles(&self.screen, p.skeleton()).into_iter().map(|s| (s.centre.x, s.centre.y, s.radius)).collect()
+    fn maximal_circles(&self, py: Python<'_>) -> PyResult<Vec<(f64, f64, f64)>> {
+        let p = self.planner(py)?;
+        Ok(findspace::maximal_circles(&self.screen, p.skeleton()).into_iter().map(|s| (s.centre.x, s.centre.y, s.radius)).collect())
+    }
+    /// Which skeleton the planner uses: "skel3" or "feature".
+    #[getter]
+    fn skeleton_kind(&self) -> &'static str {
+        if self.thesis { "skel3" } else { "feature" }
     }
     /// Cartesian distance from each world point to the nearest obstacle, (n,) float64.
     fn clearance<'py>(&self, py: Python<'py>, pts: PyReadonlyArray2<'_, f64>) -> PyResult<Bound<'py, PyArray1<f64>>> {

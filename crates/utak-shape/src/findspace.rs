@@ -2,8 +2,9 @@
 //! to put something down?
 //!
 //! The maximal empty circles sit at the local maxima of the quench function along the
-//! skeleton. Each maximum is reported with its centre and its radius, the latter measured
-//! on the Cartesian obstacles at that centre (exact, where the screen's quench is digital).
+//! skeleton. Each maximum found on the screen is then polished on the Cartesian obstacles:
+//! a pattern search from the cell's centre climbs the exact clearance to its local maximum,
+//! so centre and radius are exact where the screen's quench is digital.
 
 use crate::screen::Screen;
 use crate::skeletal::Skeletal;
@@ -12,7 +13,7 @@ use utak_tabletop::geom::P2;
 /// A maximal empty circle.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Space {
-    /// Centre, world coordinates (the centre of the skeletal cell).
+    /// Centre, world coordinates (polished from the skeletal cell's centre).
     pub centre: P2,
     /// Radius: the Cartesian distance from the centre to the nearest obstacle.
     pub radius: f64,
@@ -31,7 +32,7 @@ pub struct Space {
 /// let sk = FeatureSkeleton::new(&scr, 0.35);
 /// let best = maximal_circles(&scr, &sk)[0];
 /// assert_eq!(best.cell, (5, 5));
-/// assert!((best.radius - 5.5).abs() < 1e-12);
+/// assert!((best.radius - 5.5).abs() < 1e-9);
 /// ```
 pub fn maximal_circles(scr: &Screen, sk: &dyn Skeletal) -> Vec<Space> {
     let (w, h) = (scr.width(), scr.height());
@@ -59,13 +60,37 @@ pub fn maximal_circles(scr: &Screen, sk: &dyn Skeletal) -> Vec<Space> {
                 }
             }
             if top {
-                let centre = scr.centre(i as i64, j as i64);
-                out.push(Space { centre, radius: scr.cartesian.distance(centre), cell: (i, j) });
+                let (centre, radius) = polish(scr, scr.centre(i as i64, j as i64));
+                out.push(Space { centre, radius, cell: (i, j) });
             }
         }
     }
     out.sort_by(|a, b| b.radius.total_cmp(&a.radius).then(a.cell.1.cmp(&b.cell.1)).then(a.cell.0.cmp(&b.cell.0)));
     out
+}
+
+/// Pattern search for the local maximum of the Cartesian clearance near `p`.
+fn polish(scr: &Screen, mut p: P2) -> (P2, f64) {
+    let obs = &scr.cartesian;
+    let mut best = obs.distance(p);
+    let mut step = scr.window.cell_size();
+    let stop = 1e-6 * step;
+    while step > stop {
+        let mut moved = false;
+        for k in 0..8 {
+            let a = k as f64 * std::f64::consts::FRAC_PI_4;
+            let q = p + P2::new(a.sin(), a.cos()) * step;
+            let d = obs.distance(q);
+            if d > best {
+                (p, best, moved) = (q, d, true);
+                break;
+            }
+        }
+        if !moved {
+            step *= 0.5;
+        }
+    }
+    (p, best)
 }
 
 /// The places where a circle of `radius` fits (the maximal circles at least that big),

@@ -1,6 +1,7 @@
 //! The shortest distance between two shapes (V.4.3).
 //!
-//! Project both shapes onto a screen, keep the *inter-shape* skeleton (cells whose two
+//! Project both shapes onto a screen (with no verge: the space around them is unbounded), keep
+//! the *inter-shape* skeleton (cells whose two
 //! neighbouring contacts lie one on each shape) and take the point where the quench is least:
 //! its two contacts are the ends of a shortest line. That digital answer is then refined on
 //! the Cartesian edges near every inter-shape point within two cells of the least, so the
@@ -50,7 +51,7 @@ fn closest_pair(a: P2, b: P2, c: P2, d: P2) -> (P2, P2) {
 pub fn shortest_distance(a: &[P2], b: &[P2], resolution: f64) -> Result<Gap> {
     let (ra, rb) = (Ring::new(ccw(a), false, 1), Ring::new(ccw(b), false, 2));
     let bb = Aabb::of(a).union(Aabb::of(b));
-    let margin = 2.0 / resolution + 0.1 * (bb.x1 - bb.x0).max(bb.y1 - bb.y0);
+    let margin = 2.0 / resolution;
     let win = Window::bounds(bb.x0 - margin, bb.y0 - margin, bb.x1 + margin, bb.y1 + margin, resolution);
     let scr = Screen::from_polygons(&[("a".into(), a.to_vec()), ("b".into(), b.to_vec())], win)?;
     let ea: Vec<(P2, P2)> = edges(&ra).collect();
@@ -72,7 +73,7 @@ pub fn shortest_distance(a: &[P2], b: &[P2], resolution: f64) -> Result<Gap> {
         return Ok(Gap { a: ra.pts[0], b: ra.pts[0], distance: 0.0, digital: 0.0 });
     }
     let (w, h) = (scr.width(), scr.height());
-    let fm = FeatureMap::new(&scr.blocked(), w, h);
+    let fm = FeatureMap::unframed(&scr.blocked(), w, h);
     let owner = |c: (i64, i64)| scr.labels_at(c.0, c.1).to_vec();
     let mut pairs: Vec<(f64, (i64, i64), (i64, i64))> = Vec::new();
     for j in 0..h {

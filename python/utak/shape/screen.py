@@ -31,6 +31,9 @@ class Screen:
         Cells per world unit.
     verge : (m, 2) array_like, optional
         A bounding polygon: outside it, and on its boundary, is verge.
+    skeleton : {"skel3", "feature"}, optional
+        The skeleton path-finding uses: the thesis's SKEL-3 (:func:`utak.skeleton`), or the
+        contact-discontinuity skeleton of the exact Euclidean feature transform.
 
     Notes
     -----
@@ -60,6 +63,7 @@ class Screen:
         rotation: float = 0.0,
         resolution: float = 1.0,
         verge: Any = None,
+        skeleton: str = "skel3",
     ) -> None:
         if not isinstance(polygons, Mapping):
             raise ValueError(f"polygons: expected a mapping of name to points, got {type(polygons).__name__}")
@@ -72,13 +76,19 @@ class Screen:
             raise ValueError(f"rotation: {rot} must be a finite number of radians")
         res = positive(resolution, "resolution")
         v = None if verge is None else points(verge, "verge", 3)
-        self._core = _core.ShapeScreen(names, polys, (ox, oy), w, h, rot, res, v)
-        self._args = (dict(zip(names, polys)), (ox, oy), w, h, rot, res, v)
+        if skeleton not in ("skel3", "feature"):
+            raise ValueError(f"skeleton: {skeleton!r} must be 'skel3' or 'feature'")
+        self._core = _core.ShapeScreen(names, polys, (ox, oy), w, h, rot, res, v, skeleton)
+        self._args = (dict(zip(names, polys)), (ox, oy), w, h, rot, res, v, skeleton)
         self._labels: tuple[npt.NDArray[np.int32], list[list[int]]] | None = None
 
     @classmethod
     def from_polygons(
-        cls, polygons: Mapping[str, Any], bounds: tuple[float, float, float, float], resolution: float = 1.0
+        cls,
+        polygons: Mapping[str, Any],
+        bounds: tuple[float, float, float, float],
+        resolution: float = 1.0,
+        skeleton: str = "skel3",
     ) -> Screen:
         """Project named polygons over the rectangle ``bounds = (x0, y0, x1, y1)``; outside it
         is obstacle.
@@ -91,6 +101,8 @@ class Screen:
             The window, axis-aligned.
         resolution : float, optional
             Cells per world unit.
+        skeleton : {"skel3", "feature"}, optional
+            See :class:`Screen`.
 
         Returns
         -------
@@ -111,7 +123,7 @@ class Screen:
             raise ValueError(f"bounds: expected (x0, y0, x1, y1), got {bounds!r}") from e
         if not (x1 > x0 and y1 > y0):
             raise ValueError(f"bounds: {bounds!r} must have x1 > x0 and y1 > y0")
-        return cls(polygons, (x0, y0), x1 - x0, y1 - y0, 0.0, resolution)
+        return cls(polygons, (x0, y0), x1 - x0, y1 - y0, 0.0, resolution, skeleton=skeleton)
 
     @classmethod
     def from_world(
@@ -119,6 +131,7 @@ class Screen:
         world: Any,
         resolution: float = 1.0,
         window: tuple[float, float, float, float, float] | None = None,
+        skeleton: str = "skel3",
     ) -> Screen:
         """Project a world (a :class:`utak.World`, or anything with ``size``, ``verge`` and
         ``objects`` whose items have ``name`` and ``polygon``) onto a screen.
@@ -131,6 +144,8 @@ class Screen:
             Cells per TABLE square.
         window : (x0, y0, width, height, rotation), optional
             A window onto part of the world; default the whole TABLE.
+        skeleton : {"skel3", "feature"}, optional
+            See :class:`Screen`.
 
         Returns
         -------
@@ -156,12 +171,12 @@ class Screen:
         polys = {str(o.name): o.polygon for o in objects}
         if window is None:
             wdt, hgt = float(size[0]), float(size[1])
-            return cls(polys, (0.0, 0.0), wdt, hgt, 0.0, resolution, verge)
+            return cls(polys, (0.0, 0.0), wdt, hgt, 0.0, resolution, verge, skeleton)
         try:
             x0, y0, wdt, hgt, rot = (float(v) for v in window)
         except (TypeError, ValueError) as e:
             raise ValueError(f"window: expected (x0, y0, width, height, rotation), got {window!r}") from e
-        return cls(polys, (x0, y0), wdt, hgt, rot, resolution, verge)
+        return cls(polys, (x0, y0), wdt, hgt, rot, resolution, verge, skeleton)
 
     def __reduce__(self) -> tuple[Any, ...]:
         return (Screen, self._args)
@@ -227,6 +242,11 @@ class Screen:
         """(H, W) float64: distance from each cell centre to the nearest obstacle cell centre,
         world units (the quench function on the skeleton)."""
         return self._core.quench()
+
+    @property
+    def skeleton_kind(self) -> str:
+        """``"skel3"`` or ``"feature"``."""
+        return self._core.skeleton_kind
 
     @property
     def holes(self) -> int:

@@ -1,3 +1,8 @@
 //! Integration tests of SHAPE, one binary (STYLE: one link step).
+mod astar;
 mod common;
+mod homotopy;
+mod others;
 mod pathfind;
+mod rope;
+mod screen;

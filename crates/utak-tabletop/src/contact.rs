@@ -133,8 +133,10 @@ pub fn translate(a: &[P2], b: &[P2], u: P2) -> Option<f64> {
     if !(for_each_axis(a, &mut bound) && for_each_axis(b, &mut bound)) {
         return None;
     }
+    // An overlap lasting under TOL is a graze past a corner that rounding opened up (two
+    // bounds that are equal in exact arithmetic).
     let t = lo.max(0.0);
-    (hi > t).then_some(t)
+    (hi > t + TOL).then_some(t)
 }
 
 /// Points of the closed segment `q0 q1` at distance `r` from `c` (up to two).

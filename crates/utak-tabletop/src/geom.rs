@@ -83,8 +83,9 @@ impl Neg for P2 {
 
 /// The unit vector of compass direction `t` (radians clockwise from north).
 ///
-/// Components within `1e-15` of zero are snapped to zero so that "east" given as `PI/2`
-/// moves exactly along a grid line, as the compass word `E` does.
+/// Components within `1e-15` of 0 or 1 are snapped, and the diagonals made exact, so that
+/// "east" given as `PI/2` moves exactly along a grid line and `5 PI / 4` exactly through grid
+/// corners, as the compass words do.
 ///
 /// ```
 /// use utak_tabletop::geom::{direction, P2};
@@ -101,7 +102,13 @@ pub fn direction(t: f64) -> P2 {
             v
         }
     };
-    P2::new(snap(s), snap(c))
+    let (s, c) = (snap(s), snap(c));
+    if s != 0.0 && (s.abs() - c.abs()).abs() < 1e-15 {
+        // The diagonals exactly, so a diagonal motion through a grid corner stays on it.
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        return P2::new(h.copysign(s), h.copysign(c));
+    }
+    P2::new(s, c)
 }
 
 /// Twice the signed area of a ring (positive when counter-clockwise).

@@ -54,22 +54,21 @@ impl Contacts {
         let lo = offsets(g, &lo);
         let mut scratch = Vec::with_capacity(64);
         let mut parents = Vec::with_capacity(16);
-        let cells: Vec<usize> = g.interior().filter(|&p| g.labels[p] == 0).collect();
-        for &p in cells.iter().rev() {
-            parents.clear();
-            parents.extend(lo.iter().filter_map(|&(off, t, _)| {
-                let q = (p as isize + off) as usize;
-                (h.exact[p] == h.exact[q].add(&t)).then_some(q)
-            }));
-            c.union_into(p, &parents, false, &mut scratch);
+        for j in (0..g.h).rev() {
+            let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
+            for p in (row..row + g.w).rev() {
+                if g.labels[p] == 0 {
+                    c.pass(p, &lo, h, false, &mut parents, &mut scratch);
+                }
+            }
         }
-        for &p in &cells {
-            parents.clear();
-            parents.extend(up.iter().filter_map(|&(off, t, _)| {
-                let q = (p as isize + off) as usize;
-                (h.exact[p] == h.exact[q].add(&t)).then_some(q)
-            }));
-            c.union_into(p, &parents, true, &mut scratch);
+        for j in 0..g.h {
+            let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
+            for p in row..row + g.w {
+                if g.labels[p] == 0 {
+                    c.pass(p, &up, h, true, &mut parents, &mut scratch);
+                }
+            }
         }
         c
     }
@@ -103,6 +102,51 @@ impl Contacts {
                 self.pool.extend_from_slice(s);
             }
         }
+    }
+
+    /// One cell of a contact scan: the union over the parents along `ls` (and the cell's
+    /// own set when `keep`), with a fast path for the common single shared contact.
+    #[inline]
+    fn pass(
+        &mut self,
+        p: usize,
+        ls: &[(isize, crate::arith::Exact, f64)],
+        h: &Heights,
+        keep: bool,
+        parents: &mut Vec<usize>,
+        scratch: &mut Vec<u32>,
+    ) {
+        let dp = h.exact[p];
+        let mut first = if keep { self.ct[p] } else { EMPTY };
+        let mut simple = first == EMPTY || first & FLAG == 0;
+        if simple {
+            for &(off, t, _) in ls {
+                let q = (p as isize + off) as usize;
+                if dp == h.exact[q].add(&t) {
+                    let v = self.ct[q];
+                    if v == EMPTY {
+                        continue;
+                    }
+                    if v & FLAG != 0 || (first != EMPTY && v != first) {
+                        simple = false;
+                        break;
+                    }
+                    first = v;
+                }
+            }
+        }
+        if simple {
+            self.ct[p] = first;
+            return;
+        }
+        parents.clear();
+        for &(off, t, _) in ls {
+            let q = (p as isize + off) as usize;
+            if dp == h.exact[q].add(&t) {
+                parents.push(q);
+            }
+        }
+        self.union_into(p, parents, keep, scratch);
     }
 
     fn union_into(&mut self, p: usize, parents: &[usize], keep: bool, scratch: &mut Vec<u32>) {

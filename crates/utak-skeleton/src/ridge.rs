@@ -184,24 +184,21 @@ impl HalfGrid {
     pub fn thin(&mut self, g: &Grid, h: &Heights) {
         let table = simple_table();
         let n = self.state.len();
-        let mut counts: Vec<u32> = Vec::new();
-        let mut anchors: Vec<(u32, u32)> = Vec::new();
+        let buckets = self.buckets(g, h);
+        let mut counts: Vec<u32> = vec![0; 1 << 16];
+        let mut anchors: Vec<(u16, u32)> = Vec::new();
         for x in 0..n {
             let s = self.state[x];
             if s & IN == 0 {
                 continue;
             }
-            let b = self.key4(g, h, x) as usize;
             if s & ANCHOR != 0 {
-                anchors.push((b as u32, x as u32));
-                continue;
+                anchors.push((buckets[x], x as u32));
+            } else {
+                counts[buckets[x] as usize] += 1;
             }
-            if b >= counts.len() {
-                counts.resize(b + 1, 0);
-            }
-            counts[b] += 1;
         }
-        let nb = counts.len();
+        let nb = counts.iter().rposition(|&c| c > 0).map_or(0, |b| b + 1);
         let mut start = vec![0u32; nb + 1];
         for b in 0..nb {
             start[b + 1] = start[b] + counts[b];
@@ -211,11 +208,12 @@ impl HalfGrid {
         for x in 0..n {
             let s = self.state[x];
             if s & IN != 0 && s & ANCHOR == 0 {
-                let b = self.key4(g, h, x) as usize;
+                let b = buckets[x] as usize;
                 order[fill[b] as usize] = x as u32;
                 fill[b] += 1;
             }
         }
+        drop(buckets);
         let mut queue: Vec<u32> = Vec::new();
         for b in 0..nb {
             for &x in &order[start[b] as usize..start[b + 1] as usize] {
@@ -229,6 +227,26 @@ impl HalfGrid {
             self.visit(x as usize, &table, true, &mut queue);
             self.drain(&table, true, &mut queue);
         }
+    }
+
+    /// `floor(key4)` of every free point, saturated at `u16::MAX` (the order of removal
+    /// among points more than 16383 cells high is then by raster position only).
+    fn buckets(&self, g: &Grid, h: &Heights) -> Vec<u16> {
+        let mut out = vec![0u16; self.state.len()];
+        let v = &h.value;
+        let q = |k: f64| k.min(u16::MAX as f64) as u16;
+        for py in 1..g.ph - 1 {
+            for px in 1..g.pw - 1 {
+                let p = py * g.pw + px;
+                let x = 2 * py * self.w + 2 * px;
+                let (a, b, c, d) = (v[p], v[p + 1], v[p + g.pw], v[p + g.pw + 1]);
+                out[x] = q(4.0 * a);
+                out[x + 1] = q(2.0 * (a + b));
+                out[x + self.w] = q(2.0 * (a + c));
+                out[x + self.w + 1] = q(a + b + c + d);
+            }
+        }
+        out
     }
 
     fn drain(&mut self, table: &[bool; 256], phase2: bool, queue: &mut Vec<u32>) {

@@ -72,24 +72,56 @@ impl Heights {
                 value[p] = f64::INFINITY;
             }
         }
-        let rows: Vec<usize> = (0..g.h).collect();
-        for &j in &rows {
+        let fast = conn == Connectivity::C8;
+        for j in 0..g.h {
             let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
             for p in row..row + g.w {
                 if g.labels[p] == 0 {
-                    relax(&mut exact, &mut value, p, &up);
+                    if fast {
+                        relax8(&mut exact, &mut value, p, &up);
+                    } else {
+                        relax(&mut exact, &mut value, p, &up);
+                    }
                 }
             }
         }
-        for &j in rows.iter().rev() {
+        for j in (0..g.h).rev() {
             let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
             for p in (row..row + g.w).rev() {
                 if g.labels[p] == 0 {
-                    relax(&mut exact, &mut value, p, &lo);
+                    if fast {
+                        relax8(&mut exact, &mut value, p, &lo);
+                    } else {
+                        relax(&mut exact, &mut value, p, &lo);
+                    }
                 }
             }
         }
         Heights { exact, value }
+    }
+}
+
+/// [`relax`] for the 8-connected network, where the float comparison alone is exact: two
+/// different values `a + b*sqrt2` with `|a|, |b| < 2^21` differ by at least
+/// `1 / (|a| + |b|*sqrt2) > 1.6e-7` (since `a^2 - 2b^2` is a non-zero integer), while every
+/// float here is within a few ulps (below 1e-9) of its exact value, because it is recomputed
+/// from the exact coefficients at each cell.
+#[inline]
+fn relax8(exact: &mut [Exact], value: &mut [f64], p: usize, ls: &[(isize, Exact, f64)]) {
+    let mut bv = value[p];
+    let mut best = usize::MAX;
+    for (k, &(off, _, tv)) in ls.iter().enumerate() {
+        let cv = value[(p as isize + off) as usize] + tv;
+        if cv < bv {
+            bv = cv;
+            best = k;
+        }
+    }
+    if best != usize::MAX {
+        let (off, t, _) = ls[best];
+        let e = exact[(p as isize + off) as usize].add(&t);
+        exact[p] = e;
+        value[p] = e.value();
     }
 }
 

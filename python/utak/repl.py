@@ -47,7 +47,7 @@ ALIASES = {"ROLL": "SLIDE", "PUSH": "PUSHTO"}
 PREDEFINED = 9
 
 _NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
-_PI = re.compile(r"([+-]?)PI(?:/(.+))?")
+_PI = re.compile(r"([+-]?)PI(?:/(.+))?", re.IGNORECASE)
 
 HELP = """commands (case-insensitive):
   (SLIDE distance orientation)  (ROLL ...)    move free Utak
@@ -100,7 +100,7 @@ def _orientation(tok: str, verb: str) -> float:
 
 
 def _radians(tok: str, verb: str) -> float:
-    m = _PI.fullmatch(tok.upper())
+    m = _PI.fullmatch(tok)
     if m:
         sign = -1.0 if m.group(1) == "-" else 1.0
         if m.group(2) is None:

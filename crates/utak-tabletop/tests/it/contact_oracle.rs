@@ -81,37 +81,42 @@ pub(crate) fn point_contact(p: P2, u: P2, d: f64, own: (i64, i64), blocks: &dyn 
     }
     let rate_x = u.x.abs().max(RATE_FLOOR);
     let rate_y = u.y.abs().max(RATE_FLOOR);
-    // The open interval before the first crossing lies inside one square.
+    // The columns (rows) whose closed area holds coordinate c: two when c is on a grid line.
+    // Along a motion, a coordinate stays on a grid line only when it does not change.
+    let cells = |c: f64, still: bool| -> Vec<i64> {
+        if still && c.fract() == 0.0 {
+            vec![c as i64 - 1, c as i64]
+        } else {
+            vec![c.floor() as i64]
+        }
+    };
+    let touches = |xs: &[i64], ys: &[i64]| xs.iter().any(|&i| ys.iter().any(|&j| (i, j) != own && blocks(i, j)));
+    // The open interval before the first crossing.
     let t1 = merged.first().map_or(d, |e| e.0);
     let q = p + u * (0.5 * t1);
-    let s0 = (q.x.floor() as i64, q.y.floor() as i64);
-    if s0 != own && blocks(s0.0, s0.1) {
+    if touches(&cells(q.x, u.x == 0.0), &cells(q.y, u.y == 0.0)) {
         return Some(Hit { t: 0.0, late: 0.0, early: 0.0 });
     }
     for (t, kx, ky) in merged {
         let q = p + u * t;
-        let xs: Vec<i64> = match kx {
+        let xs = match kx {
             Some(k) => vec![k - 1, k],
-            None => vec![q.x.floor() as i64],
+            None => cells(q.x, u.x == 0.0),
         };
-        let ys: Vec<i64> = match ky {
+        let ys = match ky {
             Some(k) => vec![k - 1, k],
-            None => vec![q.y.floor() as i64],
+            None => cells(q.y, u.y == 0.0),
         };
-        for &i in &xs {
-            for &j in &ys {
-                if (i, j) != own && blocks(i, j) {
-                    // The implementation grows closed squares by TOL: it may stop earlier.
-                    let mut early: f64 = 0.0;
-                    if kx.is_some() {
-                        early = early.max(TOL / rate_x);
-                    }
-                    if ky.is_some() {
-                        early = early.max(TOL / rate_y);
-                    }
-                    return Some(Hit { t, late: 0.0, early: 2.0 * early });
-                }
+        if touches(&xs, &ys) {
+            // The implementation grows closed squares by TOL: it may stop earlier.
+            let mut early: f64 = 0.0;
+            if kx.is_some() {
+                early = early.max(TOL / rate_x);
             }
+            if ky.is_some() {
+                early = early.max(TOL / rate_y);
+            }
+            return Some(Hit { t, late: 0.0, early: 2.0 * early });
         }
     }
     None
@@ -122,18 +127,22 @@ pub(crate) fn point_contact(p: P2, u: P2, d: f64, own: (i64, i64), blocks: &dyn 
 pub(crate) enum Region<'a> {
     Inside(&'a [P2]),
     Outside(&'a [P2]),
+    /// An axis-aligned square, its overlap tested by clipped area (robust also when edges
+    /// lie along each other, as in grid-aligned worlds).
+    Boxed(&'a [P2]),
 }
 
 impl Region<'_> {
     fn ring(&self) -> &[P2] {
         match self {
-            Region::Inside(r) | Region::Outside(r) => r,
+            Region::Inside(r) | Region::Outside(r) | Region::Boxed(r) => r,
         }
     }
     /// Overlap of the open interiors at a generic configuration.
     fn overlaps(&self, moving: &[P2]) -> bool {
         match *self {
             Region::Inside(q) => interiors_overlap_generic(moving, q),
+            Region::Boxed(q) => clip_area(moving, q[0].x, q[0].y, q[2].x, q[2].y) > 1e-12,
             Region::Outside(v) => {
                 let (na, nb) = (moving.len(), v.len());
                 for i in 0..na {
@@ -347,6 +356,11 @@ impl Occ {
 /// Oracle contact of held body `k` under motion `m` with the occupied squares (its own
 /// squares erased), within `tmax`, the candidate squares being those meeting `region`.
 fn body_contact_digital(t: &Tabletop, occ: &Occ, k: usize, m: Motion, tmax: f64) -> Option<Hit> {
+    body_contact_squares(t, occ, k, m, tmax, false)
+}
+
+/// As [`body_contact_digital`]; `boxed` tests overlaps by clipped area (aligned worlds).
+fn body_contact_squares(t: &Tabletop, occ: &Occ, k: usize, m: Motion, tmax: f64, boxed: bool) -> Option<Hit> {
     let poly = t.bodies()[k].current();
     let (mut x0, mut y0, mut x1, mut y1) = (f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
     let mut grow = |p: P2| {
@@ -376,7 +390,8 @@ fn body_contact_digital(t: &Tabletop, occ: &Occ, k: usize, m: Motion, tmax: f64)
                 continue;
             }
             let sq = square_ring(i, j, 0.0);
-            best = earlier(best, body_contact(poly, m, Region::Inside(&sq), tmax));
+            let region = if boxed { Region::Boxed(&sq) } else { Region::Inside(&sq) };
+            best = earlier(best, body_contact(poly, m, region, tmax));
         }
     }
     best
@@ -783,4 +798,267 @@ fn event_oracle_agrees_with_sampling() {
     assert!(checked > 50);
     // Sampling misses only windows shorter than its step; almost every contact agrees.
     assert!(close * 100 >= checked * 95, "{close} of {checked} within one sampling step");
+}
+
+/// A grid-aligned world: rectangles, L- and U-shapes with integer or half-integer vertices,
+/// turned by multiples of 90 degrees, and Utak at a quarter-square position next to a movable
+/// one (possibly on a grid line). Edges lie on grid lines and along each other, the
+/// non-generic configurations the random worlds avoid.
+fn aligned_world(rng: &mut Rng, cfg: &Config) -> Option<Tabletop> {
+    let (w, h) = (18usize, 18usize);
+    let verge = room(w, h);
+    let vsq = oracle_verge(&verge, w, h);
+    let mut taken = std::collections::BTreeSet::new();
+    let mut objects = Vec::new();
+    for _ in 0..30 {
+        if objects.len() >= 5 {
+            break;
+        }
+        let shape = match rng.below(4) {
+            0 => shapes::rect((1 + rng.below(3)) as f64, (1 + rng.below(3)) as f64),
+            1 => shapes::l_shape().iter().map(|&p| p * 0.5).collect(),
+            2 => shapes::u_shape(),
+            _ => shapes::unit_square(),
+        };
+        let q = if rng.chance(0.5) { 1.0 } else { 0.5 };
+        let at = P2::new((rng.range(2.0, 14.0) / q).round() * q, (rng.range(2.0, 14.0) / q).round() * q);
+        let rot = rng.below(4) as f64 * std::f64::consts::FRAC_PI_2;
+        let poly: Vec<P2> = shape
+            .iter()
+            .map(|&p| {
+                let v = p.rotated_cw(rot);
+                P2::new(v.x.round_ties_even_half(), v.y.round_ties_even_half()) + at
+            })
+            .collect();
+        if poly.iter().any(|p| p.x < 1.0 || p.y < 1.0 || p.x > 17.0 || p.y > 17.0) {
+            continue;
+        }
+        let sq = oracle_squares(&poly, w, h, TOL);
+        if sq.is_empty() || sq.iter().any(|s| taken.contains(s) || vsq.contains(s)) {
+            continue;
+        }
+        taken.extend(sq.iter().copied());
+        let k = objects.len();
+        objects.push(ObjectSpec { name: format!("a{k}"), colour: (b'C' + k as u8) as char, movable: rng.chance(0.8), polygon: poly });
+    }
+    let mut occ = vsq.clone();
+    occ.extend(taken.iter().copied());
+    let mut spots = Vec::new();
+    for (k, o) in objects.iter().enumerate() {
+        if !o.movable {
+            continue;
+        }
+        for (i, j) in oracle_squares(&o.polygon, w, h, TOL) {
+            for (di, dj) in utak_tabletop::actions::NEIGHBOURS {
+                let (a, b) = (i as i64 + di, j as i64 + dj);
+                if a >= 0 && b >= 0 && !occ.contains(&(a as usize, b as usize)) {
+                    spots.push((a, b, k));
+                }
+            }
+        }
+    }
+    if spots.is_empty() {
+        return None;
+    }
+    let (i, j, _) = spots[rng.below(spots.len())];
+    // A quarter position in the square; grid-line positions only where no closed occupied
+    // square holds them (the world would be refused).
+    for _ in 0..10 {
+        let p = P2::new(i as f64 + rng.below(4) as f64 * 0.25, j as f64 + rng.below(4) as f64 * 0.25);
+        let xs: Vec<i64> = if p.x.fract() == 0.0 { vec![p.x as i64 - 1, p.x as i64] } else { vec![p.x as i64] };
+        let ys: Vec<i64> = if p.y.fract() == 0.0 { vec![p.y as i64 - 1, p.y as i64] } else { vec![p.y as i64] };
+        if xs.iter().all(|&a| ys.iter().all(|&b| a >= 0 && b >= 0 && !occ.contains(&(a as usize, b as usize)))) {
+            return Some(build(verge, objects, w, h, p, cfg.clone()));
+        }
+    }
+    None
+}
+
+trait HalfRound {
+    fn round_ties_even_half(self) -> f64;
+}
+impl HalfRound for f64 {
+    /// Snap to the nearest multiple of 0.5 (removes the rounding of 90-degree rotations).
+    fn round_ties_even_half(self) -> f64 {
+        (self * 2.0).round() / 2.0
+    }
+}
+
+/// Grid-aligned worlds, compass pushes by quarter squares and turns by multiples of 45
+/// degrees: objects slide along walls they touch, meet edges flush, turn into aligned
+/// positions. The oracle tests overlaps by clipped area, which is robust there.
+#[test]
+fn aligned_worlds_pushto_turn_slide_match_oracle() {
+    let mut rng = Rng::new(71);
+    let cfg = Config::default();
+    let (mut acts, mut hits, mut worlds) = (0, 0, 0);
+    for case in 0..400 * deep() {
+        let Some(mut t) = aligned_world(&mut rng, &cfg) else { continue };
+        worlds += 1;
+        if t.hold(Grasp::Any).unwrap().response != Response::Ok {
+            continue;
+        }
+        let k = t.holding().unwrap();
+        for step in 0..8 {
+            let what = format!("aligned case {case} step {step}");
+            let occ = Occ::of(&t);
+            let p = t.utak();
+            if rng.chance(0.55) {
+                let d = (rng.range(-5.0, 5.0) * 4.0).round() / 4.0;
+                if d == 0.0 {
+                    continue;
+                }
+                let dir = rng.below(8) as f64 * std::f64::consts::FRAC_PI_4;
+                let u = direction(dir) * d.signum();
+                let dd = d.abs() + 1e-6;
+                let own = (p.x.floor() as i64, p.y.floor() as i64);
+                let pt = point_contact(p, u, dd, own, &|i, j| {
+                    let c = occ.code(i, j);
+                    c != 0 && c != k + 2
+                });
+                let hit = earlier(body_contact_squares(&t, &occ, k, Motion::Translate(u), dd, true), pt);
+                let r = t.pushto(d, dir).unwrap();
+                hits += (r.response == Response::Hit) as usize;
+                assert_achieved(&format!("{what}: pushto({d}, {dir}) from {p:?}"), d.abs(), hit, cfg.epsilon, r.achieved.abs(), r.response);
+            } else {
+                let phi = (rng.below(9) as f64 - 4.0) * std::f64::consts::FRAC_PI_4;
+                if phi == 0.0 {
+                    continue;
+                }
+                let hit = body_contact_squares(&t, &occ, k, Motion::Rotate(p, phi > 0.0), phi.abs(), true);
+                let r_max = t.bodies()[k].current().iter().map(|&v| (v - p).norm()).fold(0.0, f64::max);
+                let r = t.turn(phi).unwrap();
+                hits += (r.response == Response::Hit) as usize;
+                assert_achieved(&format!("{what}: turn({phi}) about {p:?}"), phi.abs(), hit, cfg.epsilon / r_max, r.achieved.abs(), r.response);
+            }
+            acts += 1;
+            t.check_invariants().unwrap_or_else(|e| panic!("{what}: {e}"));
+        }
+        // Let go and slide along grid lines and diagonals from where he is.
+        t.letgo();
+        for step in 0..4 {
+            let occ = Occ::of(&t);
+            let p = t.utak();
+            let d = (rng.range(-8.0, 8.0) * 4.0).round() / 4.0;
+            let dir = rng.below(8) as f64 * std::f64::consts::FRAC_PI_4;
+            let u = direction(dir) * d.signum();
+            let own = (p.x.floor() as i64, p.y.floor() as i64);
+            let hit = point_contact(p, u, d.abs() + 1e-6, own, &|i, j| occ.code(i, j) != 0);
+            let r = t.slide(d, dir).unwrap();
+            assert_achieved(&format!("aligned case {case} slide {step}: slide({d}, {dir}) from {p:?}"), d.abs(), hit, cfg.epsilon, r.achieved.abs(), r.response);
+        }
+    }
+    assert!(worlds > 200 && acts > 1000 && hits > acts / 5, "worlds {worlds}, actions {acts}, hits {hits}");
+}
+
+/// Long motions on a large TABLE: slides of up to 400 squares and pushes of long objects,
+/// which the implementation scans in chunks; the oracle has no chunks.
+#[test]
+fn long_motions_on_a_large_table_match_oracle() {
+    let mut rng = Rng::new(81);
+    let (w, h) = (300usize, 300usize);
+    for case in 0..6 * deep() {
+        let (verge, objects) = random_world(&mut rng, w, h, 80);
+        let p = free_point(&mut rng, &verge, &objects, w, h);
+        let mut t = build(verge, objects, w, h, p, Config::default());
+        let occ = Occ::of(&t);
+        for step in 0..40 {
+            let p = t.utak();
+            let d = rng.range(-400.0, 400.0);
+            let dir = random_dir(&mut rng);
+            let u = direction(dir) * d.signum();
+            let own = (p.x.floor() as i64, p.y.floor() as i64);
+            let hit = point_contact(p, u, d.abs() + 1e-6, own, &|i, j| occ.code(i, j) != 0);
+            let r = t.slide(d, dir).unwrap();
+            assert_achieved(&format!("large case {case} step {step}: slide({d}, {dir}) from {p:?}"), d.abs(), hit, 0.01, r.achieved.abs(), r.response);
+        }
+    }
+    // A long stick (r_max 14.5, many turn chunks) in a cluttered room, pushed and turned far.
+    for case in 0..20 * deep() {
+        let (w, h) = (60usize, 60usize);
+        let (verge, mut objects) = random_world(&mut rng, w, h, 25);
+        let stick = place(&shapes::stick(), rng.range(0.0, 6.3), P2::new(30.0, 30.0));
+        let sq = oracle_squares(&stick, w, h, TOL);
+        objects.retain(|o| oracle_squares(&o.polygon, w, h, TOL).iter().all(|s| !sq.contains(s) && !near(s, &sq)));
+        let n = objects.len();
+        objects.push(ObjectSpec { name: "stick".into(), colour: 'S', movable: true, polygon: stick });
+        let mut t = None;
+        'find: for &(i, j) in &sq {
+            for (di, dj) in utak_tabletop::actions::NEIGHBOURS {
+                let (a, b) = (i as i64 + di, j as i64 + dj);
+                let probe = P2::new(a as f64 + 0.5, b as f64 + 0.5);
+                let spec = utak_tabletop::world::WorldSpec { width: w, height: h, verge: verge.clone(), objects: objects.clone(), utak: probe, heading: 0.0 };
+                if let Ok(mut tt) = Tabletop::new(&spec, Config::default()) {
+                    if tt.hold(Grasp::Colour(b'S')).unwrap().response == Response::Ok {
+                        t = Some(tt);
+                        break 'find;
+                    }
+                }
+            }
+        }
+        let Some(mut t) = t else { continue };
+        for step in 0..10 {
+            let occ = Occ::of(&t);
+            let p = t.utak();
+            let what = format!("stick case {case} step {step}");
+            if step % 2 == 0 {
+                let d = rng.range(-30.0, 30.0);
+                let dir = random_dir(&mut rng);
+                let u = direction(dir) * d.signum();
+                let own = (p.x.floor() as i64, p.y.floor() as i64);
+                let pt = point_contact(p, u, d.abs() + 1e-6, own, &|i, j| {
+                    let c = occ.code(i, j);
+                    c != 0 && c != n + 2
+                });
+                let hit = earlier(body_contact_digital(&t, &occ, n, Motion::Translate(u), d.abs() + 1e-6), pt);
+                let r = t.pushto(d, dir).unwrap();
+                assert_achieved(&format!("{what}: pushto({d}, {dir})"), d.abs(), hit, 0.01, r.achieved.abs(), r.response);
+            } else {
+                let phi = rng.range(-3.0, 3.0);
+                let hit = body_contact_digital(&t, &occ, n, Motion::Rotate(p, phi >= 0.0), phi.abs());
+                let r_max = t.bodies()[n].current().iter().map(|&v| (v - p).norm()).fold(0.0, f64::max);
+                let r = t.turn(phi).unwrap();
+                assert_achieved(&format!("{what}: turn({phi})"), phi.abs(), hit, 0.01 / r_max, r.achieved.abs(), r.response);
+            }
+            t.check_invariants().unwrap();
+        }
+    }
+}
+
+fn near(s: &(usize, usize), set: &std::collections::BTreeSet<(usize, usize)>) -> bool {
+    (-1i64..=1).any(|di| (-1i64..=1).any(|dj| set.contains(&((s.0 as i64 + di) as usize, (s.1 as i64 + dj) as usize))))
+}
+
+/// Mode `thesis1979` (10-degree steps, then bisection to 2 degrees): its final position is
+/// valid, and when halted, a collision lies within 2 degrees beyond it (the bisection's
+/// bracket); when not halted, the full angle was turned.
+#[test]
+fn thesis1979_turn_halts_within_two_degrees_of_a_collision() {
+    let mut rng = Rng::new(91);
+    let cfg = Config { mode: Mode::Thesis1979, ..Config::default() };
+    let two = 2f64.to_radians();
+    let mut halted = 0;
+    for case in 0..400 * deep() {
+        let (w, h) = (16 + rng.below(10), 16 + rng.below(10));
+        let Some(mut t) = world_near_object(&mut rng, w, h, &cfg) else { continue };
+        if t.hold(Grasp::Any).unwrap().response != Response::Ok {
+            continue;
+        }
+        let k = t.holding().unwrap();
+        for step in 0..4 {
+            let phi = rng.range(-std::f64::consts::PI, std::f64::consts::PI);
+            let r = t.turn(phi).unwrap();
+            t.check_invariants().unwrap_or_else(|e| panic!("case {case} step {step}: {e}"));
+            let occ = Occ::of(&t);
+            if r.response == Response::Hit {
+                halted += 1;
+                let m = Motion::Rotate(t.utak(), phi >= 0.0);
+                let next = body_contact_digital(&t, &occ, k, m, two + 1e-9);
+                assert!(next.is_some(), "case {case} step {step}: turn({phi}) halted at {} with no collision within 2 degrees", r.achieved);
+            } else {
+                assert_eq!(r.achieved, phi);
+            }
+        }
+    }
+    assert!(halted > 100, "only {halted} halted turns");
 }

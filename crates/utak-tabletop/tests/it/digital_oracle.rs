@@ -68,7 +68,12 @@ pub(crate) fn area(poly: &[P2]) -> f64 {
 /// of what is left. For a concave subject the result may contain zero-width bridges along the
 /// box's sides, which add no area, so the area is exact up to rounding.
 pub(crate) fn clip_area(poly: &[P2], x0: f64, y0: f64, x1: f64, y1: f64) -> f64 {
-    let mut cur: Vec<P2> = poly.to_vec();
+    // Work relative to the box's corner, so that the area of what is left (a polygon inside
+    // the box) is summed from small coordinates: far from the origin the shoelace sum of
+    // large cross products would carry rounding errors of 1e-12 and more.
+    let o = P2::new(x0, y0);
+    let (x0, y0, x1, y1) = (0.0, 0.0, x1 - o.x, y1 - o.y);
+    let mut cur: Vec<P2> = poly.iter().map(|&p| p - o).collect();
     // Each plane as (inside test value f(p) >= 0).
     let planes: [&dyn Fn(P2) -> f64; 4] = [&|p| p.x - x0, &|p| x1 - p.x, &|p| p.y - y0, &|p| y1 - p.y];
     for f in planes {

@@ -296,3 +296,80 @@ fn start_on_a_square_boundary_moving_away_is_no_contact() {
     assert_eq!(r.response, Response::Hit, "into the box: {r:?}");
     assert_eq!(r.achieved, 0.0);
 }
+
+/// Cure 1 of III.3 (mode `exact`): a gap between two objects straddling the grid line x = 5
+/// is closed on the TABLE (their squares touch edge to edge) but open in the Cartesian
+/// shapes. Utak (a disk of diameter `min_gap` = 0.02) slides north along x = 5 through a
+/// gap of 0.03, and is stopped by one of 0.015 where his disk touches the corner of the west
+/// block: at y = 4 - sqrt(0.01^2 - 0.0075^2). The digital mode stops him at y = 4 either way.
+///
+/// ```text
+///   row 5   A A|C C        A: [2, 5 - g/2] x [4, 6]    C: [5 + g/2, 8] x [4, 6]
+///   row 4   A A|C C
+///   row 2      *           Utak at (5.0, 2.5), sliding N
+/// ```
+#[test]
+fn exact_mode_passes_a_gap_wider_than_min_gap_and_not_a_narrower_one() {
+    let world = |gap: f64, mode: Mode| {
+        let half = gap / 2.0;
+        let a = obj("A", 'A', false, &[(2.0, 4.0), (5.0 - half, 4.0), (5.0 - half, 6.0), (2.0, 6.0)]);
+        let c = obj("C", 'C', false, &[(5.0 + half, 4.0), (8.0, 4.0), (8.0, 6.0), (5.0 + half, 6.0)]);
+        build(room(12, 12), vec![a, c], 12, 12, P2::new(5.0, 2.5), Config { mode, ..Config::default() })
+    };
+    let mut t = world(0.03, Mode::Exact);
+    let r = t.slide(5.0, 0.0).unwrap();
+    assert_eq!(r.response, Response::Ok, "gap 0.03 > min_gap: {r:?}");
+    let mut t = world(0.015, Mode::Exact);
+    let r = t.slide(5.0, 0.0).unwrap();
+    assert_eq!(r.response, Response::Hit);
+    let y = 4.0 - (0.01f64 * 0.01 - 0.0075 * 0.0075).sqrt();
+    assert!((r.achieved - (y - 2.5 - 0.01)).abs() < 1e-9, "achieved {}", r.achieved);
+    for gap in [0.015, 0.03] {
+        let mut t = world(gap, Mode::Digital);
+        let r = t.slide(5.0, 0.0).unwrap();
+        assert_eq!(r.response, Response::Hit);
+        assert!((r.achieved - (4.0 - 2.5 - 0.01)).abs() < 1e-8, "digital, gap {gap}: {}", r.achieved);
+    }
+    // The focus method (cure 2, 7 levels: cells of 1/128) agrees with `exact` on both.
+    let mut t = world(0.03, Mode::Focus);
+    assert_eq!(t.slide(5.0, 0.0).unwrap().response, Response::Ok);
+    let mut t = world(0.015, Mode::Focus);
+    let r = t.slide(5.0, 0.0).unwrap();
+    assert_eq!(r.response, Response::Hit);
+    assert!(r.achieved < 4.0 - 2.5 && r.achieved > 4.0 - 2.5 - 0.02, "focus achieved {}", r.achieved);
+}
+
+/// HOLD's choice among several adjacent movable objects (SPEC §2): the first in the order
+/// N NE E SE S SW W NW, unless a direction or a colour picks one; a fixed object is never
+/// grasped.
+///
+/// ```text
+///   . F Y       F: fixed, north
+///   . * .       Y: movable, north-east
+///   . . X       X: movable, south-east
+/// ```
+#[test]
+fn hold_picks_the_first_candidate_in_compass_order() {
+    let make = || {
+        let objs = vec![
+            unit("F", 'F', false, 5.0, 6.0),
+            unit("Y", 'Y', true, 6.0, 6.0),
+            unit("X", 'X', true, 6.0, 4.0),
+        ];
+        build(room(12, 12), objs, 12, 12, P2::new(5.5, 5.5), Config::default())
+    };
+    let mut t = make();
+    let r = t.hold(Grasp::Any).unwrap();
+    assert_eq!((r.response, t.holding()), (Response::Ok, Some(1)), "NE (Y) comes before SE (X); N is fixed");
+    let mut t = make();
+    t.hold(Grasp::Colour(b'X')).unwrap();
+    assert_eq!(t.holding(), Some(2));
+    let mut t = make();
+    t.hold(Grasp::Direction(3.0 * std::f64::consts::FRAC_PI_4)).unwrap();
+    assert_eq!(t.holding(), Some(2), "SE picks X");
+    let mut t = make();
+    let f = t.fingerprint();
+    let r = t.hold(Grasp::Colour(b'F')).unwrap();
+    assert_eq!(r.response, Response::Nil, "the fixed F cannot be grasped");
+    assert_eq!(t.fingerprint(), f);
+}

@@ -69,6 +69,10 @@ pub fn tighten_exact(points: &[P2], obs: &Obstacles) -> Vec<P2> {
             break;
         }
     }
+    // A rope from a point back to the same point is still two points.
+    if p.len() == 1 && points.len() > 1 {
+        p.push(p[0]);
+    }
     p
 }
 

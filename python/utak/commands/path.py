@@ -1,0 +1,54 @@
+"""``utak path WORLD --from X,Y --to X,Y -o path.png``: skeletal path-finding on a world.
+
+Projects the world onto a screen, finds up to ``--k`` topologically distinct routes, prints
+each one's length and description (figure V.12), and draws the skeleton, the routes as laid
+and their tightened paths over the world. Exit codes: 0 a route was found, 1 none exists,
+2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import utak
+from utak.shape import Screen, find_path
+from utak.shape.draw import picture
+
+
+def _point(text: str) -> tuple[float, float]:
+    try:
+        x, y = (float(v) for v in text.split(","))
+    except ValueError as e:
+        raise argparse.ArgumentTypeError(f"{text!r} is not X,Y") from e
+    return (x, y)
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("path", help="find and draw skeletal routes between two points (SHAPE, V.3)")
+    p.add_argument("world", help="a predefined world number 0-8 or a world file")
+    p.add_argument("--from", dest="start", type=_point, required=True, metavar="X,Y", help="start point")
+    p.add_argument("--to", dest="goal", type=_point, required=True, metavar="X,Y", help="destination point")
+    p.add_argument("-o", "--output", default=None, help="PNG to write (default: print only)")
+    p.add_argument("-k", "--k", type=int, default=3, help="topologically distinct routes (default 3)")
+    p.add_argument("--resolution", type=float, default=2.0, help="screen cells per TABLE square (default 2)")
+    p.add_argument("--radius", type=float, default=0.0, help="move a circle of this radius (default 0: a point)")
+    p.add_argument("--tighten", choices=("exact", "thesis", "none"), default="exact", help="rope-tightening (default exact)")
+    p.add_argument("--skeleton", choices=("skel3", "feature"), default="skel3", help="skeleton to search (default skel3)")
+    p.add_argument("--scale", type=int, default=None, help="pixels per screen cell")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    spec: int | str = int(args.world) if str(args.world).isdigit() else args.world
+    world = utak.World.coerce(spec)
+    scr = Screen.from_world(world, resolution=args.resolution, skeleton=args.skeleton)
+    routes = find_path(scr, args.start, args.goal, k=args.k, radius=args.radius, tighten=args.tighten)
+    for n, r in enumerate(routes, start=1):
+        print(f"route {n}: length {r.length:.3f} (laid {r.skeletal_length:.3f}), clearance {r.clearance:.3f}")
+        print(f"  {r.description}")
+    if not routes:
+        print("no route")
+    if args.output:
+        picture(scr, routes, scale=args.scale, start=args.start, goal=args.goal).save(args.output)
+        print(f"wrote {args.output}")
+    return 0 if routes else 1

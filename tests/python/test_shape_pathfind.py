@@ -1,0 +1,160 @@
+"""Skeletal path-finding (thesis V.3) against independent oracles."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import shapely
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from test_shape_scenes import clutter, crosses, free_point, obstacles, same_class, visibility_shortest
+
+import utak
+from utak.shape import Screen, find_path
+
+BOUNDS = (0.0, 0.0, 60.0, 60.0)
+
+
+@pytest.mark.parametrize("skeleton", ["skel3", "feature"])
+def test_best_route_is_the_true_shortest_path_when_its_class_is_found(skeleton: str) -> None:
+    found = total = 0
+    for seed in range(8):
+        polys = clutter(seed)
+        material = obstacles(polys, BOUNDS)
+        scr = Screen.from_polygons(polys, BOUNDS, resolution=2.0, skeleton=skeleton)
+        rng = np.random.default_rng(100 + seed)
+        for _ in range(3):
+            s, g = free_point(rng, material, 60), free_point(rng, material, 60)
+            vg, exact = visibility_shortest(polys, BOUNDS, s, g)
+            routes = find_path(scr, s, g, k=3)
+            assert routes, f"seed {seed}: no route in a connected room"
+            total += 1
+            for r in routes:
+                assert not crosses(r.points, material), f"seed {seed}: a tightened route enters an obstacle"
+                assert r.length >= exact * (1 - 1e-9)
+                np.testing.assert_allclose(r.points[[0, -1]], [s, g])
+            if any(same_class(r.points, vg, polys) for r in routes):
+                found += 1
+                assert routes[0].length <= exact * 1.01, f"seed {seed}: {routes[0].length} vs exact {exact}"
+    assert found >= 0.8 * total, f"the shortest path's class was among the k routes only {found} of {total} times"
+
+
+def test_k_routes_are_pairwise_non_homotopic() -> None:
+    for seed in range(6):
+        polys = clutter(seed, n=10)
+        material = obstacles(polys, BOUNDS)
+        scr = Screen.from_polygons(polys, BOUNDS, resolution=2.0)
+        rng = np.random.default_rng(seed)
+        s, g = free_point(rng, material, 60), free_point(rng, material, 60)
+        routes = find_path(scr, s, g, k=4)
+        assert len(routes) == 4
+        for a in range(4):
+            for b in range(a + 1, 4):
+                assert routes[a].word != routes[b].word
+                # Independent check: the two taut paths differ and some obstacle lies between
+                # them, or they are different taut strings (one class has one taut string).
+                between = not same_class(routes[a].points, routes[b].points, polys)
+                differ = routes[a].points.shape != routes[b].points.shape or not np.allclose(routes[a].points, routes[b].points)
+                assert between or differ
+
+
+def test_circle_routes_keep_clearance_r() -> None:
+    r = 1.2
+    n_routes = 0
+    for seed in range(6):
+        polys = clutter(seed, n=9)
+        material = obstacles(polys, BOUNDS)
+        scr = Screen.from_polygons(polys, BOUNDS, resolution=2.0)
+        rng = np.random.default_rng(seed + 50)
+        s, g = free_point(rng, material, 60, 3.5), free_point(rng, material, 60, 3.5)
+        for route in find_path(scr, s, g, k=2, radius=r):
+            n_routes += 1
+            assert shapely.LineString(route.points).distance(material) >= r - 1e-9
+            assert route.clearance >= r - 1e-9
+    assert n_routes > 0
+
+
+def test_thesis_relaxation_lies_between_the_laid_rope_and_the_taut_string() -> None:
+    polys = clutter(4)
+    material = obstacles(polys, BOUNDS)
+    scr = Screen.from_polygons(polys, BOUNDS, resolution=1.0)
+    s, g = free_point(np.random.default_rng(2), material, 60), free_point(np.random.default_rng(3), material, 60)
+    none, thesis, exact = (find_path(scr, s, g, tighten=t)[0] for t in ("none", "thesis", "exact"))
+    assert exact.length <= thesis.length <= none.length
+    assert not crosses(thesis.points, material)
+
+
+def test_figure_v12_description_names_the_objects_on_each_side() -> None:
+    # Going east between ob1 (north) and ob2 (south), then turning north between ob2 (east,
+    # on the right) and ob3 (west, on the left).
+    polys = {
+        "ob1": [(0, 12), (30, 12), (30, 20), (0, 20)],
+        "ob2": [(0, 0), (40, 0), (40, 8), (0, 8)],
+        "ob3": [(34, 12), (36, 12), (36, 40), (34, 40)],
+    }
+    scr = Screen.from_polygons(polys, (0, 0, 60, 40), resolution=2.0)
+    r = find_path(scr, (2.0, 10.0), (44.0, 36.0))[0]
+    moves = [s for s in r.steps if s[0] == "move"]
+    assert moves[0][1:3] == ("ob1", "ob2"), r.description   # ob1 on the left, ob2 on the right
+    assert any(m[1] == "ob3" for m in moves[1:]), r.description  # later ob3 is on the left
+    assert "(turn left" in r.description
+    assert r.description.startswith("(move ((keep-right-of ob1) & (keep-left-of ob2))")
+    total = sum(m[3] for m in moves)
+    assert abs(total - r.length) < 1e-6
+
+
+def test_bad_input_is_refused_naming_the_fault() -> None:
+    polys = {"ob1": [(4, 2), (6, 2), (6, 8), (4, 8)]}
+    scr = Screen.from_polygons(polys, (0, 0, 10, 10))
+    with pytest.raises(ValueError, match="inside ob1"):
+        find_path(scr, (5, 5), (8, 8))
+    with pytest.raises(ValueError, match="outside the window"):
+        find_path(scr, (1, 1), (18, 8))
+    with pytest.raises(ValueError, match="k"):
+        find_path(scr, (1, 1), (8, 8), k=0)
+    with pytest.raises(ValueError, match="tighten"):
+        find_path(scr, (1, 1), (8, 8), tighten="loose")
+    with pytest.raises(ValueError, match="radius"):
+        find_path(scr, (1, 1), (8, 8), radius=-1)
+    with pytest.raises(ValueError, match="start"):
+        find_path(scr, (float("nan"), 1), (8, 8))
+    assert len(find_path(scr, (1, 1), (8, 8))) == 1  # nothing changed
+
+
+def test_from_world_routes_avoid_the_verge_and_objects() -> None:
+    world = utak.World.predefined(7)
+    scr = Screen.from_world(world, resolution=2.0)
+    polys = {o.name: o.polygon for o in world.objects}
+    w, h = world.size
+    verge = shapely.Polygon(world.verge)
+    material = shapely.union_all([shapely.Polygon(p) for p in polys.values()] + [shapely.box(-5, -5, w + 5, h + 5).difference(verge)])
+    rng = np.random.default_rng(0)
+    for _ in range(4):
+        s, g = free_point(rng, material, w), free_point(rng, material, w)
+        routes = find_path(scr, s, g, k=2)
+        for r in routes:
+            assert not crosses(r.points, material)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.floats(1.0, 59.0), st.floats(1.0, 59.0), st.floats(1.0, 59.0), st.floats(1.0, 59.0))
+def test_any_query_gives_collision_free_routes_or_a_clear_error(x0: float, y0: float, x1: float, y1: float) -> None:
+    polys = clutter(11)
+    material = obstacles(polys, BOUNDS)
+    scr = _screen11()
+    try:
+        routes = find_path(scr, (x0, y0), (x1, y1), k=2)
+    except ValueError as e:
+        assert "inside" in str(e) or "no usable free cell" in str(e)
+        return
+    for r in routes:
+        assert not crosses(r.points, material)
+
+
+_CACHE: dict[str, Screen] = {}
+
+
+def _screen11() -> Screen:
+    if "s" not in _CACHE:
+        _CACHE["s"] = Screen.from_polygons(clutter(11), BOUNDS, resolution=2.0)
+    return _CACHE["s"]

@@ -135,6 +135,36 @@ fn assert_table_is_oracle(t: &Tabletop, what: &str) {
     }
 }
 
+/// The oracle's grasp (non-strict rule, SPEC §2): among the 8 squares around Utak's, in the
+/// order N NE E SE S SW W NW, those in a movable object's digital representation (by the
+/// oracle's own digitisation); a direction picks the one in that direction, a colour the
+/// first of that colour, and no option the first.
+fn grasp_candidates(t: &Tabletop, g: Grasp) -> Option<usize> {
+    let tab = oracle_table(t);
+    let (ui, uj) = t.utak_square();
+    let (w, h) = (t.width() as i64, t.height() as i64);
+    let mut cands = Vec::new();
+    for (n, (di, dj)) in utak_tabletop::actions::NEIGHBOURS.iter().enumerate() {
+        let (i, j) = (ui + di, uj + dj);
+        if i < 0 || j < 0 || i >= w || j >= h {
+            continue;
+        }
+        if let Some(Some(c)) = tab.get((j * w + i) as usize) {
+            if *c >= 2 && t.bodies()[c - 2].movable {
+                cands.push((n, c - 2));
+            }
+        }
+    }
+    match g {
+        Grasp::Any => cands.first().map(|c| c.1),
+        Grasp::Colour(col) => cands.iter().find(|c| t.bodies()[c.1].colour == col).map(|c| c.1),
+        Grasp::Direction(d) => {
+            let n = (d / std::f64::consts::FRAC_PI_4).round().rem_euclid(8.0) as usize;
+            cands.iter().find(|c| c.0 == n).map(|c| c.1)
+        }
+    }
+}
+
 fn world_for(seed: u64, mode: Mode) -> Tabletop {
     let mut rng = Rng::new(seed);
     let (w, h) = (18 + rng.below(10), 18 + rng.below(10));
@@ -156,7 +186,17 @@ fn run(seed: u64, mode: Mode, n: usize, check: bool) -> (u64, [usize; 3]) {
         let a = random_action(&mut rng, &t);
         let before = t.fingerprint();
         let before_pos = t.utak();
+        let grasp_oracle = match a {
+            Act::Hold(g) if check && !mode.is_cartesian() && t.holding().is_none() => Some(grasp_candidates(&t, g)),
+            _ => None,
+        };
         let r = apply(&mut t, a);
+        if let Some(cands) = grasp_oracle {
+            // HOLD grasps exactly the oracle's pick (first movable neighbour in compass order,
+            // or the one of the asked direction / colour), or answers NIL when there is none.
+            let what = format!("seed {seed} step {step}: {a:?}");
+            assert_eq!(t.holding(), cands, "{what}: {r:?}");
+        }
         counts[match r.response {
             Response::Ok => 0,
             Response::Hit => 1,
@@ -309,4 +349,53 @@ fn copies_are_independent_and_replay_identically() {
             assert_eq!(t.fingerprint(), *want, "seed {seed}: original and copy diverge at step {k}");
         }
     }
+}
+
+/// The grasp rule of figure III.13 (`strict_grasp`): a grasp succeeds only with the 20
+/// squares nearest Utak's empty and the object in the ring of 24 next; then no point of the
+/// object lies within sqrt 2 of Utak, so the overlay problem never arises: Utak's square is
+/// never inside the held (or just released) object's digital representation.
+#[test]
+fn strict_grasp_never_overlays() {
+    let mut grasps = 0;
+    for seed in 0..30u64 {
+        let mut t = world_for(seed + 500, Mode::Digital);
+        let mut cfg = t.config().clone();
+        cfg.strict_grasp = true;
+        t.set_config(cfg);
+        let mut rng = Rng::new(seed);
+        for step in 0..3000 {
+            let a = random_action(&mut rng, &t);
+            let was_free = t.holding().is_none();
+            let tab = if was_free && matches!(a, Act::Hold(_)) { oracle_table(&t) } else { Vec::new() };
+            let r = apply(&mut t, a);
+            let what = format!("seed {seed} step {step}: {a:?}");
+            if was_free && r.response == Response::Ok && matches!(a, Act::Hold(_)) {
+                grasps += 1;
+                let k = t.holding().unwrap();
+                let (ui, uj) = t.utak_square();
+                let w = t.width() as i64;
+                let code = |i: i64, j: i64| tab[(j * w + i) as usize].unwrap();
+                for dj in -2i64..=2 {
+                    for di in -2i64..=2 {
+                        let r2 = di * di + dj * dj;
+                        if (1..=5).contains(&r2) {
+                            assert_eq!(code(ui + di, uj + dj), 0, "{what}: square ({di}, {dj}) of the 20 nearest is occupied");
+                        }
+                    }
+                }
+                let ring = (-3i64..=3).any(|dj| (-3i64..=3).any(|di| [8, 9, 10, 13].contains(&(di * di + dj * dj)) && code(ui + di, uj + dj) == k + 2));
+                assert!(ring, "{what}: the grasped object is not in the ring of 24");
+                let poly = t.bodies()[k].current();
+                let n = poly.len();
+                let dist = (0..n)
+                    .map(|m| utak_tabletop::geom::point_segment_distance(t.utak(), poly[m], poly[(m + 1) % n]))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(dist >= std::f64::consts::SQRT_2 - 1e-9, "{what}: grasped object only {dist} from Utak");
+            }
+            assert_eq!(t.overlay(), b'.', "{what}: overlay under strict_grasp");
+            t.check_invariants().unwrap_or_else(|e| panic!("{what}: {e}"));
+        }
+    }
+    assert!(grasps > 30, "only {grasps} strict grasps");
 }

@@ -7,7 +7,8 @@
 //! ([`crate::homotopy`]). A route's prefix to any cell is among the `k` best words there (the
 //! free group is cancellative: `k` better prefixes with one shared suffix would give `k`
 //! better routes), so the first `k` labels to reach the destination are the `k` shortest
-//! skeletal routes of distinct classes. Routes are then tightened ([`crate::rope`]) and
+//! skeletal routes of distinct classes. Routes that revisit a skeletal cell (winding round an
+//! obstacle) are skipped, with `k + 2` spare labels per cell to make room for the simple ones. Routes are then tightened ([`crate::rope`]) and
 //! sorted by tightened length.
 //!
 //! A circle of radius `r` (V.4.1.1) may use only cells every point of which is at least `r`
@@ -365,14 +366,18 @@ impl Planner {
         let mut heap = BinaryHeap::new();
         heap.push(Reverse((h(s).to_bits(), 0u32)));
         let mut found = Vec::new();
+        // Routes that wind round an obstacle (revisit a cell) are distinct classes too, but no
+        // one wants them: they are skipped, and k + 2 spare labels per cell make room for the
+        // simple routes behind them.
+        let cap = 2 * k + 2;
         while let Some(Reverse((_, li))) = heap.pop() {
             let (n, wd, g, _) = labels[li as usize];
-            if settled.contains(&(n, wd)) || count.get(&n).copied().unwrap_or(0) >= k {
+            if settled.contains(&(n, wd)) || count.get(&n).copied().unwrap_or(0) >= cap {
                 continue;
             }
             settled.insert((n, wd));
             *count.entry(n).or_insert(0) += 1;
-            if n == t {
+            if n == t && self.simple(&labels, li) {
                 found.push(li);
                 if found.len() == k {
                     break;
@@ -384,7 +389,7 @@ impl Planner {
                 }
                 let nw = if e.letter != 0 { words.push(wd, e.letter) } else { wd };
                 let key = (e.to, nw);
-                if settled.contains(&key) || count.get(&e.to).copied().unwrap_or(0) >= k {
+                if settled.contains(&key) || count.get(&e.to).copied().unwrap_or(0) >= cap {
                     continue;
                 }
                 let ng = g + e.len;
@@ -409,6 +414,18 @@ impl Planner {
                 path
             })
             .collect()
+    }
+
+    /// Whether the label's path visits each skeletal cell once.
+    fn simple(&self, labels: &[(u32, u32, f64, u32)], mut li: u32) -> bool {
+        let mut seen = std::collections::HashSet::new();
+        while li != u32::MAX {
+            if !seen.insert(labels[li as usize].0) {
+                return false;
+            }
+            li = labels[li as usize].3;
+        }
+        true
     }
 
     /// Assemble, tighten and describe a route from its cells.

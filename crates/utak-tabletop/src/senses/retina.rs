@@ -19,7 +19,7 @@
 //! The impression is computed from 32 row bitmasks of the window (bit `i` of row `j` set when
 //! the square at offset `(i - 15, j - 15)` is occupied), so each field is a few popcounts.
 
-use crate::tabletop::{Tabletop, EMPTY};
+use crate::tabletop::{Tabletop, EMPTY, VERGE};
 
 /// Number of retinal fields.
 pub const FIELDS: usize = 160;
@@ -193,15 +193,56 @@ impl RetinalImpression {
     /// assert_eq!(r.levels[112], 2);           // 4 of 16 squares: floor(32 / 16)
     /// ```
     pub fn from_window(rows: &Window) -> RetinalImpression {
+        // Each ring is read straight off its own lattice, in RETINAL_FIELDS order (rows from
+        // the south, west to east; the inner quarter of the two outer rings is a hole). The
+        // graylevel min(7, 8k/n) is a shift for n = 1, 4, 16.
+        let hole = |a: usize, b: usize| (2..6).contains(&a) && (2..6).contains(&b);
         let mut levels = [0u8; FIELDS];
-        for (g, f) in levels.iter_mut().zip(RETINAL_FIELDS.iter()) {
-            let (i0, j0) = ((f.dx + CENTRE as i32) as u32, (f.dy + CENTRE as i32) as usize);
-            let mask = ((1u64 << f.size) - 1) as u32;
-            let mut k = 0;
-            for row in &rows[j0..j0 + f.size as usize] {
-                k += ((row >> i0) & mask).count_ones();
+        let mut k = 0;
+        for row in &rows[12..20] {
+            let bits = row >> 12;
+            for a in 0..8 {
+                levels[k] = (((bits >> a) & 1) * 7) as u8;
+                k += 1;
             }
-            *g = graylevel(k, f.size * f.size);
+        }
+        // Counts by SWAR: per-lane popcounts of each row, split into even and odd lanes so
+        // that sums over the field's rows cannot overflow a lane.
+        for b in 0..8 {
+            let pairs = |r: u32| {
+                let r = r >> 8;
+                let n = r - ((r >> 1) & 0x5555_5555);
+                (n & 0x3333_3333, (n >> 2) & 0x3333_3333)
+            };
+            let ((e0, o0), (e1, o1)) = (pairs(rows[8 + 2 * b]), pairs(rows[9 + 2 * b]));
+            let (e, o) = (e0 + e1, o0 + o1);
+            for a in 0..8 {
+                if !hole(a, b) {
+                    let c = ((if a % 2 == 0 { e } else { o }) >> (4 * (a / 2))) & 15;
+                    levels[k] = (2 * c).min(7) as u8;
+                    k += 1;
+                }
+            }
+        }
+        for b in 0..8 {
+            let nibbles = |r: u32| {
+                let n = r - ((r >> 1) & 0x5555_5555);
+                let n = (n & 0x3333_3333) + ((n >> 2) & 0x3333_3333);
+                (n & 0x0F0F_0F0F, (n >> 4) & 0x0F0F_0F0F)
+            };
+            let (mut e, mut o) = (0u32, 0u32);
+            for &r in &rows[4 * b..4 * b + 4] {
+                let (re, ro) = nibbles(r);
+                e += re;
+                o += ro;
+            }
+            for a in 0..8 {
+                if !hole(a, b) {
+                    let c = ((if a % 2 == 0 { e } else { o }) >> (8 * (a / 2))) & 255;
+                    levels[k] = (c / 2).min(7) as u8;
+                    k += 1;
+                }
+            }
         }
         RetinalImpression { levels }
     }
@@ -240,6 +281,13 @@ impl RetinalImpression {
     }
 }
 
+/// Bit `a` set when square `a` of a window row is occupied. A fixed-length loop with no
+/// branches, so the compiler vectorises it.
+#[inline]
+fn occupied_bits(cells: &[u16; WINDOW]) -> u32 {
+    cells.iter().enumerate().fold(0u32, |acc, (a, &c)| acc | ((c != EMPTY) as u32) << a)
+}
+
 impl Tabletop {
     /// The occupancy window centred on square `(ci, cj)`: bit `i` of row `j` set when square
     /// `(ci + i - 15, cj + j - 15)` is occupied (verge, object, or off the TABLE). The centre
@@ -269,13 +317,14 @@ impl Tabletop {
             }
             let start = j as usize * self.w + (i_lo + a0 as i64) as usize;
             let cells = &self.owner[start..start + (a1 - a0)];
-            let mut bits = 0u32;
-            for (a, &c) in cells.iter().enumerate() {
-                bits |= ((c != EMPTY) as u32) << a;
-            }
-            // Off-TABLE columns stay set (verge); on-TABLE columns take the TABLE's bits.
-            let on = (((1u64 << (a1 - a0)) - 1) as u32) << a0;
-            *row = (*row & !on) | (bits << a0);
+            *row = if let Ok(full) = <&[u16; WINDOW]>::try_from(cells) {
+                occupied_bits(full)
+            } else {
+                // Part of the row is off the TABLE: pad it with verge to a whole row.
+                let mut padded = [VERGE; WINDOW];
+                padded[a0..a1].copy_from_slice(cells);
+                occupied_bits(&padded)
+            };
         }
         rows
     }

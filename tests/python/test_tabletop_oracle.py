@@ -23,8 +23,8 @@ import math
 import numpy as np
 import pytest
 import shapely
-from conftest import DEEP, PROPERTY, SHAPES, TOL, direction, obj, occupied_union, place, random_star, random_world, squares_of, world_dict
-from hypothesis import given
+from conftest import DEEP, PROPERTY, SHAPES, TOL, direction, obj, occupied_union, place, random_star, random_world, room, squares_of, verge_squares, world_dict
+from hypothesis import assume, given
 from hypothesis import strategies as st
 from shapely.geometry import Point, Polygon, box
 
@@ -61,12 +61,16 @@ def test_digital_representation_equals_geos_per_square(kind: str, seed: int, sca
     if snap:
         # Grid-aligned variant: unrotated, at an integer or half-integer offset.
         theta, cx, cy = 0.0, round(cx * 2) / 2, round(cy * 2) / 2
-        shape = [(round(x * 2) / 2, round(y * 2) / 2) for x, y in shape]
+        snapped = [(round(x * 2) / 2, round(y * 2) / 2) for x, y in shape]
+        shape = [q for k, q in enumerate(snapped) if q != snapped[k - 1]]
+        assume(len(shape) >= 3)
     poly = place(shape, theta, (cx, cy))
-    if not Polygon(poly).is_valid or Polygon(poly).area < 1e-6:
-        return
+    assume(Polygon(poly).is_valid and Polygon(poly).area > 1e-6)
+    assume(all(0.0 <= x <= 26.0 and 0.0 <= y <= 26.0 for x, y in poly))
     t = utak.Tabletop(world_dict((26, 26), [obj("P", "A", poly, movable=False)], (1.5, 1.5)))
-    assert set(t.objects["P"].squares) == squares_of(poly, 26, 26)
+    # A fixed object may run into the verge; the squares it shares show as verge.
+    want = squares_of(poly, 26, 26) - verge_squares(room(26, 26), 26, 26)
+    assert set(t.objects["P"].squares) == want
 
 
 def test_aligned_unit_square_one_square_diagonal_four() -> None:

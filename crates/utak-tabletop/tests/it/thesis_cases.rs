@@ -373,3 +373,28 @@ fn hold_picks_the_first_candidate_in_compass_order() {
     assert_eq!(r.response, Response::Nil, "the fixed F cannot be grasped");
     assert_eq!(t.fingerprint(), f);
 }
+
+/// Mode `exact`, Utak closer to an edge than his disk's radius (min_gap / 2 = 0.01), as he
+/// can be after letting go of an object he held: sliding along the edge one way or the other
+/// is the same motion, mirrored; the answers must be the mirror of each other. (The
+/// rectangle's internal triangulation diagonal must not matter: contacts are between the
+/// Cartesian shapes.)
+///
+/// ```text
+///   y = 5.005   <-- * -->      Utak at (5.5, 5.005), 0.005 above the block's top edge
+///   y = 5     AAAAAAAAAA       A: fixed [3, 8] x [4, 5]
+/// ```
+#[test]
+fn exact_slide_along_a_nearby_edge_is_mirror_symmetric() {
+    let a = obj("A", 'A', false, &[(3.0, 4.0), (8.0, 4.0), (8.0, 5.0), (3.0, 5.0)]);
+    for y in [5.005, 5.009] {
+        let t0 = build(room(14, 14), vec![a.clone()], 14, 14, P2::new(5.5, y), Config { mode: Mode::Exact, ..Config::default() });
+        let (mut e, mut w) = (t0.clone(), t0.clone());
+        let re = e.slide(4.0, std::f64::consts::FRAC_PI_2).unwrap();
+        let rw = w.slide(4.0, 3.0 * std::f64::consts::FRAC_PI_2).unwrap();
+        assert_eq!((re.response, re.achieved), (rw.response, rw.achieved), "y = {y}: east {re:?}, west {rw:?}");
+        // Away from the edge he can always move.
+        let mut n = t0.clone();
+        assert_eq!(n.slide(4.0, 0.0).unwrap().response, Response::Ok);
+    }
+}

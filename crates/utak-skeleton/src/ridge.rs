@@ -148,15 +148,17 @@ impl HalfGrid {
     #[inline]
     pub fn mask(&self, x: usize) -> u8 {
         let w = self.w;
-        let s = &self.state;
-        (s[x + 1] & IN)
-            | (s[x + 1 - w] & IN) << 1
-            | (s[x - w] & IN) << 2
-            | (s[x - 1 - w] & IN) << 3
-            | (s[x - 1] & IN) << 4
-            | (s[x - 1 + w] & IN) << 5
-            | (s[x + w] & IN) << 6
-            | (s[x + 1 + w] & IN) << 7
+        assert!(x > w && x + w + 1 < self.state.len(), "point {x} has no full neighbourhood");
+        // SAFETY: all eight neighbours lie between x - w - 1 and x + w + 1 (asserted).
+        let s = |y: usize| unsafe { *self.state.get_unchecked(y) } & IN;
+        s(x + 1)
+            | s(x + 1 - w) << 1
+            | s(x - w) << 2
+            | s(x - 1 - w) << 3
+            | s(x - 1) << 4
+            | s(x - 1 + w) << 5
+            | s(x + w) << 6
+            | s(x + 1 + w) << 7
     }
 
     #[inline]

@@ -72,7 +72,9 @@ impl Heights {
                 value[p] = f64::INFINITY;
             }
         }
-        let fast = conn == Connectivity::C8;
+        // The float-only relaxation keeps its exactness argument for images whose sides add
+        // up to less than 2^15 (see `relax8`).
+        let fast = conn == Connectivity::C8 && g.w + g.h < (1 << 15);
         for j in 0..g.h {
             let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
             for p in row..row + g.w {
@@ -97,31 +99,44 @@ impl Heights {
                 }
             }
         }
+        for p in g.interior() {
+            if g.labels[p] == 0 {
+                value[p] = exact[p].value();
+            }
+        }
         Heights { exact, value }
     }
 }
 
 /// [`relax`] for the 8-connected network, where the float comparison alone is exact: two
-/// different values `a + b*sqrt2` with `|a|, |b| < 2^21` differ by at least
-/// `1 / (|a| + |b|*sqrt2) > 1.6e-7` (since `a^2 - 2b^2` is a non-zero integer), while every
-/// float here is within a few ulps (below 1e-9) of its exact value, because it is recomputed
-/// from the exact coefficients at each cell.
+/// different values `a + b*sqrt2` below `M` differ by at least `1 / (2.5 M)` (since
+/// `a^2 - 2b^2` is a non-zero integer), while a float carried along a path of at most `M`
+/// links is within `M * ulp(M) ~ M^2 * 2^-52` of its exact value; for `M < 2^15` the error
+/// is 50 times smaller than the gap. The float is carried (not recomputed from the exact
+/// coefficients) to keep the conversion off the scan's dependency chain; the stored floats are
+/// recomputed from the coefficients after the scans.
 #[inline]
 fn relax8(exact: &mut [Exact], value: &mut [f64], p: usize, ls: &[(isize, Exact, f64)]) {
+    debug_assert!(ls.len() == 4);
+    let at = |off: isize| (p as isize + off) as usize;
+    let (o0, o1, o2, o3) = (ls[0].0, ls[1].0, ls[2].0, ls[3].0);
+    assert!(at(o0.min(o1).min(o2).min(o3)) < value.len() && at(o0.max(o1).max(o2).max(o3)) < value.len());
+    // SAFETY: the four neighbours are in bounds (asserted just above; the padding ring
+    // guarantees it for every image cell).
+    let v = |off: isize| unsafe { *value.get_unchecked(at(off)) };
+    let c = [v(o0) + ls[0].2, v(o1) + ls[1].2, v(o2) + ls[2].2, v(o3) + ls[3].2];
+    // Selects rather than branches: which link wins is data-dependent and unpredictable.
     let mut bv = value[p];
-    let mut best = usize::MAX;
-    for (k, &(off, _, tv)) in ls.iter().enumerate() {
-        let cv = value[(p as isize + off) as usize] + tv;
-        if cv < bv {
-            bv = cv;
-            best = k;
-        }
+    let mut best = 4usize;
+    for (k, &cv) in c.iter().enumerate() {
+        let take = cv < bv;
+        bv = if take { cv } else { bv };
+        best = if take { k } else { best };
     }
-    if best != usize::MAX {
+    if best != 4 {
         let (off, t, _) = ls[best];
-        let e = exact[(p as isize + off) as usize].add(&t);
-        exact[p] = e;
-        value[p] = e.value();
+        exact[p] = exact[at(off)].add(&t);
+        value[p] = bv;
     }
 }
 

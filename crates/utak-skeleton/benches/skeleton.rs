@@ -1,0 +1,67 @@
+//! Criterion benchmarks of the skeleton, whole and by stage, on the benchmark room of
+//! `benchmarks/bench_skeleton.py` (an n x n room with 12 rectangular obstacles).
+//!
+//! Run: `cargo bench -p utak-skeleton --bench skeleton`
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use utak_skeleton::contact::Contacts;
+use utak_skeleton::grid::{Connectivity, Grid};
+use utak_skeleton::ridge::HalfGrid;
+use utak_skeleton::skel1::Heights;
+use utak_skeleton::skel3::RidgePoints;
+use utak_skeleton::{skel2, Options, Skeleton};
+
+fn room(n: usize) -> Vec<i32> {
+    let mut img = vec![0i32; n * n];
+    let mut s = 1u64;
+    let mut next = || {
+        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (s >> 33) as usize
+    };
+    for k in 0..12 {
+        let (y, x) = (next() % (n - n / 8), next() % (n - n / 8));
+        for j in y..y + n / 16 {
+            for i in x..x + n / 10 {
+                img[j * n + i] = k + 1;
+            }
+        }
+    }
+    img
+}
+
+fn bench(c: &mut Criterion) {
+    let mut g = c.benchmark_group("skeleton");
+    g.sample_size(10);
+    for n in [256usize, 1024] {
+        let img = room(n);
+        g.throughput(Throughput::Elements((n * n) as u64));
+        let grid = Grid::from_labels(&img, n, n).unwrap();
+        g.bench_with_input(BenchmarkId::new("full skel3", n), &n, |b, _| {
+            b.iter(|| Skeleton::compute(grid.clone(), Options::default()))
+        });
+        g.bench_with_input(BenchmarkId::new("heights", n), &n, |b, _| {
+            b.iter(|| Heights::compute(&grid, Connectivity::C8))
+        });
+        let h = Heights::compute(&grid, Connectivity::C8);
+        g.bench_with_input(BenchmarkId::new("contacts", n), &n, |b, _| {
+            b.iter(|| Contacts::compute(&grid, &h, Connectivity::C8))
+        });
+        let ct = Contacts::compute(&grid, &h, Connectivity::C8);
+        let r = skel2::ridge_cells(&grid, &ct);
+        let p = RidgePoints::compute(&grid, &ct);
+        g.bench_with_input(BenchmarkId::new("ridge points", n), &n, |b, _| {
+            b.iter(|| RidgePoints::compute(&grid, &ct))
+        });
+        g.bench_with_input(BenchmarkId::new("ridge-following", n), &n, |b, _| {
+            b.iter(|| {
+                let mut hg = HalfGrid::new(&grid);
+                hg.mark(&grid, &r, Some(&p));
+                hg.thin(&grid, &h);
+                hg
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

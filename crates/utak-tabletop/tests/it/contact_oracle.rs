@@ -525,7 +525,7 @@ fn random_dir(rng: &mut Rng) -> f64 {
 
 /// A random world with Utak in a free square next to a movable object, so that a grasp is
 /// possible. `None` when the world has no movable object with a free neighbour.
-fn world_near_object(rng: &mut Rng, w: usize, h: usize, cfg: &Config) -> Option<Tabletop> {
+pub(crate) fn world_near_object(rng: &mut Rng, w: usize, h: usize, cfg: &Config) -> Option<Tabletop> {
     let n = 3 + rng.below(5);
     let (verge, objects): (Vec<P2>, Vec<ObjectSpec>) = random_world(rng, w, h, n);
     let probe = build(verge.clone(), objects.clone(), w, h, free_point(rng, &verge, &objects, w, h), cfg.clone());
@@ -600,9 +600,22 @@ fn pushto_and_turn_match_event_oracle_exact() {
     run_held_motions(Mode::Exact, 32, 300 * deep());
 }
 
+/// Other back-off distances: a large one (0.3, often more than the contact distance, so
+/// achieved clamps to 0) and a tiny one (1e-5, near the tolerance scale).
+#[test]
+fn pushto_and_turn_match_event_oracle_other_epsilons() {
+    run_held_motions_cfg(Config { epsilon: 0.3, ..Config::default() }, 33, 150 * deep());
+    run_held_motions_cfg(Config { epsilon: 1e-5, ..Config::default() }, 34, 150 * deep());
+    run_held_motions_cfg(Config { mode: Mode::Exact, epsilon: 0.05, min_gap: 0.0, ..Config::default() }, 35, 150 * deep());
+}
+
 fn run_held_motions(mode: Mode, seed: u64, cases: usize) {
+    run_held_motions_cfg(Config { mode, ..Config::default() }, seed, cases)
+}
+
+fn run_held_motions_cfg(cfg: Config, seed: u64, cases: usize) {
+    let mode = cfg.mode;
     let mut rng = Rng::new(seed);
-    let cfg = Config { mode, ..Config::default() };
     let (mut pushes, mut turns, mut hits, mut done) = (0, 0, 0, 0);
     for case in 0..cases {
         let (w, h) = (16 + rng.below(10), 16 + rng.below(10));

@@ -399,3 +399,41 @@ fn strict_grasp_never_overlays() {
     }
     assert!(grasps > 30, "only {grasps} strict grasps");
 }
+
+/// The modes differ only where SPEC §2 says: `thesis1979` only in turns (so without turns it
+/// is `digital` bit for bit), `focus` only in slides (so without slides it is `exact`).
+#[test]
+fn modes_differ_only_in_their_own_action() {
+    let mut grasped = 0;
+    for seed in 0..16u64 {
+        for (a, b, skip) in [(Mode::Digital, Mode::Thesis1979, "turn"), (Mode::Exact, Mode::Focus, "slide")] {
+            // The same world for both, with Utak next to a movable object.
+            let mut wr = Rng::new(seed + 900);
+            let Some(mut ta) = crate::contact_oracle::world_near_object(&mut wr.clone(), 20, 20, &Config { mode: a, ..Config::default() }) else { continue };
+            let mut tb = crate::contact_oracle::world_near_object(&mut wr, 20, 20, &Config { mode: b, ..Config::default() }).unwrap();
+            assert_eq!(ta.fingerprint(), tb.fingerprint());
+            let mut rng = Rng::new(seed);
+            let mut n = 0;
+            while n < 1500 {
+                let act = random_action(&mut rng, &ta);
+                let excluded = match act {
+                    Act::Turn(_) => skip == "turn",
+                    Act::Slide(..) => skip == "slide",
+                    _ => false,
+                };
+                if excluded {
+                    continue;
+                }
+                n += 1;
+                let ra = apply(&mut ta, act);
+                let rb = apply(&mut tb, act);
+                if matches!(act, Act::Hold(_)) && ra.response == Response::Ok {
+                    grasped += 1;
+                }
+                assert_eq!((ra.response, ra.achieved.to_bits()), (rb.response, rb.achieved.to_bits()), "seed {seed} {act:?}");
+                assert_eq!(ta.fingerprint(), tb.fingerprint(), "seed {seed} {}/{}: {act:?}", a.name(), b.name());
+            }
+        }
+    }
+    assert!(grasped > 20, "only {grasped} grasps: the comparison must include held motions");
+}

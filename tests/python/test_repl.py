@@ -282,3 +282,24 @@ def test_cli_script_and_transcript(tmp_path: Path, capsys: pytest.CaptureFixture
     assert "> ERROR unknown command 'FLY'" in capsys.readouterr().out
     assert main(["repl", "--world", "12", "--script", str(script)]) == 2
     assert "predefined worlds are 0 to 8" in capsys.readouterr().err
+
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_docs_example_transcript_is_current() -> None:
+    text = (ROOT / "docs" / "repl.md").read_text(encoding="utf-8")
+    block = text.split("<!-- example: box_room -->\n```text\n", 1)[1].split("```", 1)[0]
+    commands = [line[2:] for line in block.splitlines() if line.startswith("* ")]
+    assert commands == ["(ROLL 5.0 NE)", "(HOLD)", "(PUSHTO 6.0 NE)"]
+    world = str(DATA / "box_room.json")
+    assert block == transcript(world, commands).replace(world, "tests/data/transcripts/box_room.json")
+
+
+@pytest.mark.parametrize("page", ["repl.md", "senses.md"])
+def test_docs_python_snippets_run(page: str) -> None:
+    text = (ROOT / "docs" / page).read_text(encoding="utf-8")
+    blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
+    assert blocks
+    for block in blocks:
+        exec(compile(block, page, "exec"), {})

@@ -119,6 +119,9 @@ FAULTS: list[tuple[str, str, Any, str | None, str]] = [
     ("polygon-inf", "objects.2.polygon.1", [math.inf, 14], "tri", "polygon"),
     ("polygon-string", "objects.2.polygon.1", ["x", 14], "tri", "polygon"),
     ("polygon-missing", "objects.2.polygon", _DELETE, "tri", "polygon"),
+    ("polygon-self-touching", "objects.2.polygon", [[8, 14], [10, 14], [9, 15], [10, 16], [8, 16], [9, 15]], "tri", "polygon"),
+    ("polygon-fold-back", "objects.2.polygon", [[8, 14], [10, 14], [12, 14], [11, 14], [9, 16]], "tri", "polygon"),
+    ("polygon-not-a-list", "objects.2.polygon", "triangle", "tri", "polygon"),
     ("polygon-off-table", "objects.2.polygon", [[18, 14], [22, 14], [20, 16]], "tri", "polygon"),
     # Objects whose digital representations share a square: with another object (a
     # triangle overlapping the box's square, and one merely reaching into it), and a movable
@@ -146,6 +149,9 @@ FAULTS: list[tuple[str, str, Any, str | None, str]] = [
     ("utak-nan", "utak.position", [math.nan, 10.0], None, "utak.position"),
     ("heading-nan", "utak.heading", math.nan, None, "utak.heading"),
     ("heading-string", "utak.heading", "north", None, "utak.heading"),
+    ("heading-bool", "utak.heading", True, None, "utak.heading"),
+    ("size-bool", "size", [True, 20], None, "size"),
+    ("utak-missing", "utak", _DELETE, None, "utak"),
 ]
 
 
@@ -261,3 +267,20 @@ def test_room_helper_matches_conftest() -> None:
     assert (tab[0, :] == ord("B")).all() and (tab[-1, :] == ord("B")).all()
     assert (tab[:, 0] == ord("B")).all() and (tab[:, -1] == ord("B")).all()
     assert (tab[1:-1, 1:-1] != ord("B")).all()
+
+
+@pytest.mark.parametrize(
+    "polygon",
+    [
+        [(2, 2), (4, 2), (6, 2), (6, 4), (2, 4)],  # a straight-angle (collinear) vertex
+        [(2, 2), (2, 4), (6, 4), (6, 2)],  # clockwise
+        [(2, 2), (9, 2), (9, 2.05)],  # a thin sliver
+        place(SHAPES["U"], 0.7, (6.0, 6.0)),  # concave, rotated
+        [(3 + 2 * math.cos(a) * (1 if k % 2 else 0.45), 8 + 2 * math.sin(a) * (1 if k % 2 else 0.45)) for k, a in enumerate(np.linspace(0, 2 * math.pi, 24, endpoint=False))],
+    ],
+    ids=["collinear-vertex", "clockwise", "sliver", "rotated-U", "24-star"],
+)
+def test_unusual_but_valid_polygons_are_accepted(polygon: list[tuple[float, float]]) -> None:
+    t = utak.Tabletop(world_dict((14, 14), [obj("P", "A", polygon)], (12.5, 12.5)))
+    assert set(t.objects["P"].squares) == squares_of(polygon, 14, 14)
+    np.testing.assert_array_equal(t.table, oracle_table(t))

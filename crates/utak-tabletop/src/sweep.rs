@@ -172,38 +172,50 @@ impl Tabletop {
     }
 
     /// Obstacle pieces of the Cartesian modes whose box meets `b`: triangles of every object
-    /// other than `skip` and of the frame outside the verge.
-    pub(crate) fn cartesian_pieces(&self, b: Aabb, skip: Option<usize>, mut f: impl FnMut(&[P2])) {
+    /// other than `skip` and of the frame outside the verge, each with the index of the shape
+    /// it belongs to (objects by index, the verge frame as `bodies.len()`).
+    pub(crate) fn cartesian_pieces(&self, b: Aabb, skip: Option<usize>, mut f: impl FnMut(usize, &[P2])) {
         for (m, body) in self.bodies.iter().enumerate() {
             if Some(m) == skip || !body.aabb().meets(b) {
                 continue;
             }
             for tri in body.triangles() {
                 if Aabb::of(&tri).meets(b) {
-                    f(&tri);
+                    f(m, &tri);
                 }
             }
         }
         for tri in &self.verge_pieces {
             if Aabb::of(tri).meets(b) {
-                f(tri);
+                f(self.bodies.len(), tri);
             }
         }
     }
 
     /// First contact of Utak's disk (radius `min_gap / 2`) moving from `p` along `u` with the
-    /// Cartesian obstacles, within `d`. The radius toward a piece never exceeds Utak's
-    /// starting distance from it, so he can always move away.
+    /// Cartesian obstacles, within `d`. Toward a shape Utak starts closer to than the radius,
+    /// the radius shrinks to his distance from that shape (the whole shape, not one of its
+    /// triangles), so he can always move away or along it.
     pub(crate) fn point_contact_exact(&self, p: P2, u: P2, d: f64, skip: Option<usize>) -> Option<f64> {
         let r = 0.5 * self.cfg.min_gap;
         let b = Aabb::of(&[p, p + u * d]).inflated(r + TOL);
+        let mut pieces: Vec<(usize, [P2; 3])> = Vec::new();
+        self.cartesian_pieces(b, skip, |g, piece| pieces.push((g, [piece[0], piece[1], piece[2]])));
+        let mut radius: Vec<(usize, f64)> = Vec::new();
+        for (g, piece) in &pieces {
+            let dist = contact::point_piece_distance(p, piece);
+            match radius.iter_mut().find(|(h, _)| h == g) {
+                Some((_, rr)) => *rr = rr.min(dist),
+                None => radius.push((*g, r.min(dist))),
+            }
+        }
         let mut best = f64::INFINITY;
-        self.cartesian_pieces(b, skip, |piece| {
-            let rr = r.min(contact::point_piece_distance(p, piece));
+        for (g, piece) in &pieces {
+            let rr = radius.iter().find(|(h, _)| h == g).map_or(r, |&(_, rr)| rr);
             if let Some(t) = contact::disk_translate(p, u, rr, piece) {
                 best = best.min(t);
             }
-        });
+        }
         (best <= d).then_some(best)
     }
 
@@ -211,7 +223,7 @@ impl Tabletop {
     /// motion, then filtered per triangle and chunk.
     fn gather_pieces(&self, b: Aabb, skip: Option<usize>) -> Vec<([P2; 3], Aabb)> {
         let mut out = Vec::new();
-        self.cartesian_pieces(b, skip, |p| out.push(([p[0], p[1], p[2]], Aabb::of(p))));
+        self.cartesian_pieces(b, skip, |_, p| out.push(([p[0], p[1], p[2]], Aabb::of(p))));
         out
     }
 

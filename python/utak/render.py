@@ -36,7 +36,13 @@ _PALETTE = [
 
 
 def letter_rgb(letter: str) -> tuple[int, int, int]:
-    """The picture colour of an object colour letter (``B``, the verge, is dark grey)."""
+    """The picture colour of an object colour letter (``B``, the verge, is dark grey).
+
+    Examples
+    --------
+    >>> letter_rgb("B"), letter_rgb("A")
+    ((92, 92, 100), (230, 159, 0))
+    """
     if letter == "B":
         return VERGE_RGB
     return _PALETTE[(ord(letter) - ord("A")) % len(_PALETTE)]
@@ -199,7 +205,21 @@ def render_transcript(text: str, scale: int = 8, fields: bool = True) -> list[Im
 
 
 def save_animation(frames: Sequence[Image.Image], path: str | Path, fps: float = 2.0) -> None:
-    """Write frames as an animated GIF (looping), one frame per action."""
+    """Write frames as an animated GIF (looping), one frame per action.
+
+    Parameters
+    ----------
+    frames : sequence of PIL.Image.Image
+        From :func:`render_transcript`; frames of another size are resized to the first's.
+    path : str or Path
+        The GIF to write.
+    fps : float
+        Frames per second.
+
+    References
+    ----------
+    Rowat (1979), the session of figure III.14.
+    """
     if not frames:
         raise ValueError("no frames to save")
     if not (fps > 0 and math.isfinite(fps)):

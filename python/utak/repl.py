@@ -268,24 +268,93 @@ def format_retina(impression: _core.RetinalImpression) -> str:
 
 
 def format_neighbourhood(t: Tabletop) -> str:
-    """The 3x3 TABLE squares around Utak, north up; the centre shows OVERLAY (III.1.2.1)."""
+    """The 3x3 TABLE squares around Utak, north up; the centre shows OVERLAY.
+
+    Parameters
+    ----------
+    t : Tabletop
+        The state.
+
+    Returns
+    -------
+    str
+        Three lines of three letters (``.`` empty, ``B`` verge, a colour letter); the centre
+        is the OVERLAY variable: ``.`` unless Utak's square is inside an object's.
+
+    References
+    ----------
+    Rowat (1979), III.1.2.1 (the overlay problem) and III.1.3 (the session of figure III.14).
+
+    Examples
+    --------
+    >>> print(format_neighbourhood(Tabletop(7)))    # the L's corner touches him NE
+    . . A
+    . . .
+    . . .
+    """
     n = dict(zip(COMPASS, t.tactile()))
     rows = ((n["NW"], n["N"], n["NE"]), (n["W"], t.overlay, n["E"]), (n["SW"], n["S"], n["SE"]))
     return "\n".join(" ".join(r) for r in rows)
 
 
 def format_tactile(t: Tabletop) -> str:
-    """The tactile impression: ``N:c NE:c ...`` in the order N NE E SE S SW W NW."""
+    """The tactile impression as one line, in the order N NE E SE S SW W NW.
+
+    References
+    ----------
+    Rowat (1979), III.2.2 (the tactile receptors).
+
+    Examples
+    --------
+    >>> format_tactile(Tabletop(7))
+    'tactile: N:. NE:A E:. SE:. S:. SW:. W:. NW:.'
+    """
     return "tactile: " + " ".join(f"{d}:{c}" for d, c in zip(COMPASS, t.tactile()))
 
 
 def format_table(t: Tabletop) -> str:
-    """The TABLE north up, squares separated by blanks, ``*`` for Utak."""
+    """The TABLE as TABLETOP displayed it: north up, one letter a square, blank-separated.
+
+    References
+    ----------
+    Rowat (1979), III.1.3 and figure III.14 (``*`` is the BUGMARK).
+
+    Examples
+    --------
+    >>> format_table(Tabletop(7)).splitlines()[0][:9]
+    'B B B B B'
+    """
     return "\n".join(" ".join(row) for row in t.render_ascii().splitlines())
 
 
 def format_response(cmd: Command, r: _core.ActionResult, t: Tabletop) -> str:
-    """The response line: ``> OK``, ``> HIT!`` or ``> NIL`` and the achieved amounts."""
+    """The response line: ``> OK``, ``> HIT!`` or ``> NIL`` and the achieved amounts.
+
+    Parameters
+    ----------
+    cmd : Command
+        The action command.
+    r : ActionResult
+        What the action did.
+    t : Tabletop
+        The state after it.
+
+    Returns
+    -------
+    str
+        ``> RESPONSE (distance direction)`` for SLIDE and PUSHTO, ``(angle)`` for TURN
+        (radians) and TURND (degrees), ``(HOLDING name)`` for HOLD; ``> NIL`` alone.
+
+    References
+    ----------
+    Rowat (1979), III.2.3 and figure III.15 (proprioception: ``(4.24264 0.785398)``).
+
+    Examples
+    --------
+    >>> t = Tabletop(7)
+    >>> format_response(parse("(SLIDE 1 N)"), t.slide(1.0, "N"), t)
+    '> OK (1.0 0.0)'
+    """
     if r.response == "NIL":
         return "> NIL"
     if cmd.verb in ("SLIDE", "PUSHTO"):
@@ -407,6 +476,15 @@ def script_lines(text: str) -> Iterator[str]:
 
     A transcript's commands are its lines starting with ``* `` (everything else is output);
     in a plain script every line that is not blank or a ``;`` comment is a command.
+
+    References
+    ----------
+    Rowat (1979), A.1 (the commands).
+
+    Examples
+    --------
+    >>> list(script_lines("; push it\\n(HOLD)\\n\\n(PUSHTO 1.0 N)\\n"))
+    ['(HOLD)', '(PUSHTO 1.0 N)']
     """
     lines = text.splitlines()
     transcript = any(line.startswith("; utak repl transcript") for line in lines[:1])
@@ -419,7 +497,13 @@ def script_lines(text: str) -> Iterator[str]:
 
 
 def transcript_options(text: str) -> dict[str, Any]:
-    """``world``, ``mode`` and ``epsilon`` from a transcript's header (defaults if absent)."""
+    """``world``, ``mode`` and ``epsilon`` from a transcript's header (defaults if absent).
+
+    Examples
+    --------
+    >>> transcript_options("; utak repl transcript\\n; world: 3\\n; mode: exact\\n")
+    {'world': '3', 'mode': 'exact', 'epsilon': 0.01}
+    """
     opts: dict[str, Any] = {"world": "7", "mode": "digital", "epsilon": 0.01}
     for line in text.splitlines()[:5]:
         for key in ("world", "mode", "epsilon"):
@@ -430,8 +514,16 @@ def transcript_options(text: str) -> dict[str, Any]:
 
 
 def run_script(session: Session, commands: Iterable[str]) -> Iterator[str]:
-    """Execute commands in order, yielding the transcript: the header, the starting state,
-    then each command echoed after ``* `` and its output. Stops after ``(QUIT)``."""
+    """Execute commands in order, yielding the transcript piece by piece.
+
+    Yields the header, the starting state, then each command echoed after ``* `` and its
+    output; stops after ``(QUIT)``. Malformed commands yield their error line and the
+    session goes on.
+
+    References
+    ----------
+    Rowat (1979), A.1 and the session of figure III.14.
+    """
     yield session.header()
     yield session.state()
     for line in commands:
@@ -444,6 +536,20 @@ def run_script(session: Session, commands: Iterable[str]) -> Iterator[str]:
 def transcript(world: World | int | str, commands: Iterable[str], mode: str = "digital", epsilon: float = 0.01) -> str:
     """The full transcript of a scripted session.
 
+    Parameters
+    ----------
+    world : World, int or str
+        The starting world (a predefined number or a path; a path is written in the header
+        as given, so replay from the same directory).
+    commands : iterable of str
+        Command lines.
+    mode, epsilon
+        Passed to :class:`utak.Tabletop`.
+
+    References
+    ----------
+    Rowat (1979), A.1 and figure III.14.
+
     Examples
     --------
     >>> text = transcript(7, ["(HOLD)", "(PUSHTO 2.0 N)"])
@@ -454,7 +560,16 @@ def transcript(world: World | int | str, commands: Iterable[str], mode: str = "d
 
 
 def replay(text: str) -> str:
-    """Replay a transcript's commands from its header's world and options; the result equals
-    the transcript when the simulation is unchanged (sessions are deterministic)."""
+    """Replay a transcript's commands from its header's world and options.
+
+    The result equals the transcript when the simulation is unchanged (sessions are
+    deterministic), so a diff shows what a change to TABLETOP did to a recorded session.
+
+    Examples
+    --------
+    >>> text = transcript(7, ["(HOLD)", "(TURND -30)"])
+    >>> replay(text) == text
+    True
+    """
     o = transcript_options(text)
     return transcript(o["world"], script_lines(text), mode=o["mode"], epsilon=o["epsilon"])

@@ -303,3 +303,25 @@ def test_docs_python_snippets_run(page: str) -> None:
     assert blocks
     for block in blocks:
         exec(compile(block, page, "exec"), {})
+
+
+def test_interactive_session_logs_the_same_transcript(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    import builtins
+    import sys
+
+    lines = iter(["(HOLD)", "", "(pushto 2 n)", "(FLY)", "(QUIT)", "(SLIDE 1 N)"])
+
+    def fake_input(prompt: str = "") -> str:
+        return next(lines)
+
+    monkeypatch.setattr(builtins, "input", fake_input)
+    monkeypatch.setattr(sys.stdin, "isatty", lambda: True)
+    monkeypatch.setenv("UTAK_HISTORY", str(tmp_path / "history"))
+    out = tmp_path / "t.txt"
+    assert main(["repl", "--world", "7", "--transcript", str(out)]) == 0
+    assert out.read_text(encoding="utf-8") == transcript(7, ["(HOLD)", "(pushto 2 n)", "(FLY)", "(QUIT)"])
+    shown = capsys.readouterr().out
+    assert "> OK (2.0 0.0)" in shown and "> ERROR unknown command 'FLY'" in shown
+    assert next(lines) == "(SLIDE 1 N)"  # (QUIT) ended the session
+    pytest.importorskip("readline")
+    assert (tmp_path / "history").exists()  # the history is kept for the next session

@@ -18,7 +18,11 @@ from pathlib import Path
 from utak.repl import HELP, Session, run_script, script_lines, transcript_options
 from utak.tabletop import MODES
 
-HISTORY = Path(os.environ.get("UTAK_HISTORY", Path.home() / ".utak_history"))
+
+
+def history_file() -> Path:
+    """Where interactive sessions keep their readline history (``$UTAK_HISTORY``)."""
+    return Path(os.environ.get("UTAK_HISTORY", Path.home() / ".utak_history"))
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -71,7 +75,7 @@ def _interactive(session: Session, transcript: str | None) -> int:
         readline = None  # type: ignore[assignment]
     if readline is not None:
         try:
-            readline.read_history_file(HISTORY)
+            readline.read_history_file(history_file())
         except OSError:
             pass
     log = [session.header(), session.state()]
@@ -94,7 +98,7 @@ def _interactive(session: Session, transcript: str | None) -> int:
     finally:
         if readline is not None:
             try:
-                readline.write_history_file(HISTORY)
+                readline.write_history_file(history_file())
             except OSError:
                 pass
         if transcript:

@@ -411,10 +411,16 @@ fn body_contact_exact(t: &Tabletop, k: usize, m: Motion, tmax: f64) -> Option<Hi
 }
 
 /// The first `t >= 0` at which `p + t u` comes within `r` of the closed segment ab.
-fn disk_segment(p: P2, u: P2, r: f64, a: P2, b: P2) -> Option<f64> {
+/// With `strict`, only an open stretch of time (longer than 1e-9) strictly closer than `r`
+/// counts, so a disk that starts at distance `r` and moves away or along never meets it.
+fn disk_segment(p: P2, u: P2, r: f64, a: P2, b: P2, strict: bool) -> Option<f64> {
+    let enters = |lo: f64, hi: f64| if strict { hi > lo.max(0.0) + 1e-9 } else { hi >= lo.max(0.0) };
+    // Moving exactly parallel to a side at the clamped distance is "along it": within 1e-12
+    // (rounding of the two distance computations) it does not count as closer.
+    let margin = if strict { 1e-12 } else { 0.0 };
     let lin = |c0: f64, c1: f64, lo: f64, hi: f64| -> (f64, f64) {
         if c1 == 0.0 {
-            if c0 >= lo && c0 <= hi {
+            if c0 >= lo + margin && c0 <= hi - margin {
                 (f64::NEG_INFINITY, f64::INFINITY)
             } else {
                 (1.0, 0.0)
@@ -433,7 +439,7 @@ fn disk_segment(p: P2, u: P2, r: f64, a: P2, b: P2) -> Option<f64> {
     let (h_lo, h_hi) = lin(f.dot(n), u.dot(n), -r, r);
     let mut best = f64::INFINITY;
     let (lo, hi) = (s_lo.max(h_lo), s_hi.min(h_hi));
-    if hi >= lo.max(0.0) {
+    if enters(lo, hi) {
         best = best.min(lo.max(0.0));
     }
     for v in [a, b] {
@@ -442,7 +448,7 @@ fn disk_segment(p: P2, u: P2, r: f64, a: P2, b: P2) -> Option<f64> {
         let disc = bq * bq - (g.dot(g) - r * r);
         if disc >= 0.0 {
             let (t1, t2) = (-bq - disc.sqrt(), -bq + disc.sqrt());
-            if t2 >= t1.max(0.0) {
+            if enters(t1, t2) {
                 best = best.min(t1.max(0.0));
             }
         }
@@ -450,9 +456,11 @@ fn disk_segment(p: P2, u: P2, r: f64, a: P2, b: P2) -> Option<f64> {
     best.is_finite().then_some(best)
 }
 
-/// First `t` within `d` at which Utak's disk of radius `r` touches the boundary of any
-/// Cartesian obstacle (objects other than `skip`, the verge). With `r = 0`, the first
-/// boundary crossing of his point.
+/// First `t` within `d` at which Utak's disk of radius `r` comes closer than its radius to
+/// the boundary of any Cartesian obstacle (objects other than `skip`, the verge). Toward a
+/// shape he starts closer to than `r`, the radius is his starting distance from that shape
+/// (SPEC: he can always move away or along it). With `r = 0`, the first boundary crossing of
+/// his point (closed).
 fn disk_contact(t: &Tabletop, p: P2, u: P2, d: f64, r: f64, skip: Option<usize>) -> Option<f64> {
     let mut rings: Vec<&[P2]> = vec![t.verge()];
     for (k, b) in t.bodies().iter().enumerate() {
@@ -463,8 +471,10 @@ fn disk_contact(t: &Tabletop, p: P2, u: P2, d: f64, r: f64, skip: Option<usize>)
     let mut best = f64::INFINITY;
     for ring in rings {
         let n = ring.len();
+        let start = (0..n).map(|k| utak_tabletop::geom::point_segment_distance(p, ring[k], ring[(k + 1) % n])).fold(f64::INFINITY, f64::min);
+        let rr = r.min(start);
         for k in 0..n {
-            if let Some(s) = disk_segment(p, u, r, ring[k], ring[(k + 1) % n]) {
+            if let Some(s) = disk_segment(p, u, rr, ring[k], ring[(k + 1) % n], r > 0.0) {
                 best = best.min(s);
             }
         }
@@ -628,11 +638,6 @@ fn run_held_motions_cfg(cfg: Config, seed: u64, cases: usize) {
             let what = format!("case {case} step {step} ({})", mode.name());
             let p = t.utak();
             let r_gap = 0.5 * cfg.min_gap;
-            if mode == Mode::Exact && obstacle_distance(&t, p, Some(k)) <= r_gap + 1e-6 {
-                // The implementation shrinks Utak's disk toward a piece he already touches;
-                // the oracle does not model that, so such a start is not compared.
-                break;
-            }
             if rng.chance(0.5) {
                 let d = rng.range(-6.0, 6.0);
                 let dir = random_dir(&mut rng);
@@ -677,7 +682,7 @@ fn run_held_motions_cfg(cfg: Config, seed: u64, cases: usize) {
                 hits += (r.response == Response::Hit) as usize;
                 assert_achieved(&format!("{what}: turn({phi})"), phi.abs(), hit, cfg.epsilon / r_max, r.achieved.abs(), r.response);
                 let dh = (t.heading() - h0 - r.achieved).rem_euclid(std::f64::consts::TAU);
-                assert!(dh < 1e-9 || dh > std::f64::consts::TAU - 1e-9, "{what}: heading turned with the object");
+                assert!(!(1e-9..=std::f64::consts::TAU - 1e-9).contains(&dh), "{what}: heading turned with the object");
                 assert!((t.utak() - p).norm() == 0.0, "{what}: Utak is the pivot");
             }
             if mode == Mode::Digital {
@@ -704,9 +709,6 @@ fn exact_slide_matches_disk_oracle() {
         let mut t = build(verge, objects, w, h, p, cfg.clone());
         for step in 0..6 {
             let p = t.utak();
-            if obstacle_distance(&t, p, None) <= r_gap + 1e-6 {
-                break;
-            }
             let d = rng.range(-12.0, 12.0);
             let dir = random_dir(&mut rng);
             let u = direction(dir) * d.signum();
@@ -1074,4 +1076,42 @@ fn thesis1979_turn_halts_within_two_degrees_of_a_collision() {
         }
     }
     assert!(halted > 100, "only {halted} halted turns");
+}
+
+/// Exact mode with Utak starting closer than his disk's radius to a shape (as after a
+/// LETGO): the radius toward that shape shrinks to his distance from it, so he can move away
+/// or along it, and is stopped at once moving into it. Blocks with an edge on a grid line,
+/// Utak `delta` < 0.01 east of it, slides in random directions, against the disk oracle.
+#[test]
+fn exact_slide_from_closer_than_the_radius_matches_oracle() {
+    let mut rng = Rng::new(42);
+    let cfg = Config { mode: Mode::Exact, ..Config::default() };
+    let (mut hits, mut oks) = (0, 0);
+    for case in 0..1500 * deep() {
+        let (w, h) = (16usize, 16usize);
+        let k = 5 + rng.below(5) as i64;
+        let (y0, y1) = (3 + rng.below(3) as i64, 9 + rng.below(4) as i64);
+        let x0 = k - 1 - rng.below(3) as i64;
+        let block = vec![P2::new(x0 as f64, y0 as f64), P2::new(k as f64, y0 as f64), P2::new(k as f64, y1 as f64), P2::new(x0 as f64, y1 as f64)];
+        let mut objects = vec![ObjectSpec { name: "block".into(), colour: 'K', movable: rng.chance(0.5), polygon: block }];
+        // A second obstacle somewhere to the east, in general position.
+        let other = place(&random_convex(&mut rng, 1.2), rng.range(0.0, 6.3), P2::new(k as f64 + rng.range(2.5, 5.0), rng.range(3.0, 13.0)));
+        objects.push(ObjectSpec { name: "other".into(), colour: 'O', movable: true, polygon: other });
+        let delta = rng.range(0.0005, 0.0099);
+        let y = rng.range(y0 as f64 - 0.9, y1 as f64 + 0.9);
+        let p = P2::new(k as f64 + delta, y);
+        let spec = utak_tabletop::world::WorldSpec { width: w, height: h, verge: room(w, h), objects, utak: p, heading: 0.0 };
+        let Ok(t0) = Tabletop::new(&spec, cfg.clone()) else { continue };
+        for step in 0..4 {
+            let mut t = t0.clone();
+            let d = rng.range(0.2, 8.0);
+            let dir = random_dir(&mut rng);
+            let u = direction(dir);
+            let hit = disk_contact(&t, p, u, d + 1e-6, 0.01, None).map(|s| Hit { t: s, late: 1e-9, early: 1e-9 });
+            let r = t.slide(d, dir).unwrap();
+            if r.response == Response::Hit { hits += 1 } else { oks += 1 }
+            assert_achieved(&format!("case {case} step {step}: exact slide({d}, {dir}) from {p:?}, block edge x = {k}"), d, hit, cfg.epsilon, r.achieved, r.response);
+        }
+    }
+    assert!(hits > 500 && oks > 500, "hits {hits}, oks {oks}");
 }

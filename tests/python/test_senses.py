@@ -176,3 +176,27 @@ def test_retinal_impression_value_semantics() -> None:
 def test_retinal_impression_refuses_bad_levels(levels: list[int], fault: str) -> None:
     with pytest.raises(ValueError, match=fault):
         _core.RetinalImpression(levels)
+
+
+def test_impression_of_a_given_window_equals_the_retina() -> None:
+    # A predicted impression (ACC-SUB) from an occupancy window equals what the retina sees.
+    t = utak.Tabletop(7)
+    rng = np.random.default_rng(11)
+    occ = np.pad(occupied(t), 40, constant_values=True)
+    for _ in range(50):
+        i, j = (int(v) for v in rng.integers(0, 48, 2))
+        win = occ[j + 40 - 15 : j + 40 + 17, i + 40 - 15 : i + 40 + 17].copy()
+        win[15, 15] = True
+        r = _core.RetinalImpression.from_window(win, (i, j))
+        assert r == t.retina_at(i, j)
+    rand = rng.random((32, 32)) < 0.3
+    assert _core.RetinalImpression.from_window(rand).levels.tolist() == _levels_by_count(rand).tolist()
+    with pytest.raises(ValueError, match=r"shape \[31, 32\]"):
+        _core.RetinalImpression.from_window(np.zeros((31, 32), dtype=bool))
+
+
+def _levels_by_count(win: np.ndarray) -> np.ndarray:
+    return np.array(
+        [min(7, 8 * int(win[dy + 15 : dy + 15 + n, dx + 15 : dx + 15 + n].sum()) // (n * n)) for dx, dy, n in FIELDS.tolist()],
+        dtype=np.uint8,
+    )

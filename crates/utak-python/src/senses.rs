@@ -1,9 +1,9 @@
 //! Bindings for UTAK's senses: `Tabletop.retina()`, `Tabletop.retina_at()`,
 //! `Tabletop.tactile()` and the `RetinalImpression` they return (III.2.2).
-use numpy::{PyArray1, PyArray2, PyArrayMethods};
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use utak_tabletop::senses::retina::{RetinalImpression, FIELDS, RETINAL_FIELDS, WINDOW};
+use utak_tabletop::senses::retina::{RetinalImpression, Window, FIELDS, RETINAL_FIELDS, WINDOW};
 
 /// One retinal impression: 160 graylevels over the 32x32 window centred on Utak's square.
 #[pyclass(name = "RetinalImpression", module = "utak._core", frozen, eq)]
@@ -35,6 +35,26 @@ impl PyRetinalImpression {
         let mut l = [0u8; FIELDS];
         l.copy_from_slice(&levels);
         Ok(PyRetinalImpression { inner: RetinalImpression { levels: l }, centre })
+    }
+
+    /// The impression of an occupancy window: bool (32, 32), `window[j, i]` true when the
+    /// square at offset `(i - 15, j - 15)` from the centre is occupied (the centre square is
+    /// taken as given). For predicted impressions (ACC-SUB, IV.4.3).
+    #[staticmethod]
+    #[pyo3(signature = (window, centre=(0, 0)))]
+    fn from_window(window: PyReadonlyArray2<'_, bool>, centre: (i64, i64)) -> PyResult<Self> {
+        let v = window.as_array();
+        if v.shape() != [WINDOW, WINDOW] {
+            return Err(PyValueError::new_err(format!(
+                "RetinalImpression.from_window: window has shape {:?}, a retina sees (32, 32)",
+                v.shape()
+            )));
+        }
+        let mut rows: Window = [0; WINDOW];
+        for (row, line) in rows.iter_mut().zip(v.rows()) {
+            *row = line.iter().enumerate().fold(0u32, |acc, (a, &occ)| acc | (occ as u32) << a);
+        }
+        Ok(PyRetinalImpression { inner: RetinalImpression::from_window(&rows), centre })
     }
 
     /// Graylevels of the 160 fields, uint8 (160,), in `fields` order.

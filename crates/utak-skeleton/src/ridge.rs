@@ -186,20 +186,7 @@ impl HalfGrid {
     pub fn thin(&mut self, g: &Grid, h: &Heights) {
         let table = simple_table();
         let n = self.state.len();
-        let buckets = self.buckets(g, h);
-        let mut counts: Vec<u32> = vec![0; 1 << 16];
-        let mut anchors: Vec<(u16, u32)> = Vec::new();
-        for x in 0..n {
-            let s = self.state[x];
-            if s & IN == 0 {
-                continue;
-            }
-            if s & ANCHOR != 0 {
-                anchors.push((buckets[x], x as u32));
-            } else {
-                counts[buckets[x] as usize] += 1;
-            }
-        }
+        let (buckets, counts, mut anchors) = self.buckets(g, h);
         let nb = counts.iter().rposition(|&c| c > 0).map_or(0, |b| b + 1);
         let mut start = vec![0u32; nb + 1];
         for b in 0..nb {
@@ -231,10 +218,14 @@ impl HalfGrid {
         }
     }
 
-    /// `floor(key4)` of every free point, saturated at `u16::MAX` (the order of removal
-    /// among points more than 16383 cells high is then by raster position only).
-    fn buckets(&self, g: &Grid, h: &Heights) -> Vec<u16> {
+    /// `floor(key4)` of every point, saturated at `u16::MAX` (the order of removal among
+    /// points more than 16383 cells high is then by raster position only), with the number
+    /// of free non-anchor points per bucket and the anchors with their buckets.
+    #[allow(clippy::type_complexity)]
+    fn buckets(&self, g: &Grid, h: &Heights) -> (Vec<u16>, Vec<u32>, Vec<(u16, u32)>) {
         let mut out = vec![0u16; self.state.len()];
+        let mut counts = vec![0u32; 1 << 16];
+        let mut anchors = Vec::new();
         let v = &h.value;
         let q = |k: f64| k.min(u16::MAX as f64) as u16;
         for py in 1..g.ph - 1 {
@@ -242,13 +233,26 @@ impl HalfGrid {
                 let p = py * g.pw + px;
                 let x = 2 * py * self.w + 2 * px;
                 let (a, b, c, d) = (v[p], v[p + 1], v[p + g.pw], v[p + g.pw + 1]);
-                out[x] = q(4.0 * a);
-                out[x + 1] = q(2.0 * (a + b));
-                out[x + self.w] = q(2.0 * (a + c));
-                out[x + self.w + 1] = q(a + b + c + d);
+                let keys = [
+                    (x, q(4.0 * a)),
+                    (x + 1, q(2.0 * (a + b))),
+                    (x + self.w, q(2.0 * (a + c))),
+                    (x + self.w + 1, q(a + b + c + d)),
+                ];
+                for (y, k) in keys {
+                    out[y] = k;
+                    let s = self.state[y];
+                    if s & IN != 0 {
+                        if s & ANCHOR != 0 {
+                            anchors.push((k, y as u32));
+                        } else {
+                            counts[k as usize] += 1;
+                        }
+                    }
+                }
             }
         }
-        out
+        (out, counts, anchors)
     }
 
     fn drain(&mut self, table: &[bool; 256], phase2: bool, queue: &mut Vec<u32>) {

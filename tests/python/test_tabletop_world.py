@@ -129,6 +129,7 @@ FAULTS: list[tuple[str, str, Any, str | None, str]] = [
     ("shares-with-object", "objects.2.polygon", [[4.5, 4.5], [7, 5], [6, 7]], "tri", "polygon"),
     ("movable-on-verge", "objects.2.polygon", [[0.8, 10], [3, 10], [2, 12]], "tri", "polygon"),
     ("outside-verge", "objects.2.polygon", [[0.1, 10], [0.4, 10], [0.3, 12]], "tri", "polygon"),
+    ("fixed-outside-verge", "objects.1.polygon", [[0.1, 10], [0.4, 10], [0.3, 12]], "post", "polygon"),
     # Bad colours.
     ("colour-verge-B", "objects.2.colour", "B", "tri", "colour"),
     ("colour-lowercase", "objects.2.colour", "t", "tri", "colour"),

@@ -256,13 +256,12 @@ fn long_random_sequences_keep_every_invariant() {
 #[test]
 fn no_drift_after_many_turns_and_pushes() {
     let w = 40;
-    let mut objects = Vec::new();
-    objects.push(utak_tabletop::world::ObjectSpec {
+    let objects = vec![utak_tabletop::world::ObjectSpec {
         name: "L".into(),
         colour: 'A',
         movable: true,
         polygon: place(&shapes::l_shape(), 0.0, P2::new(17.0, 17.0)),
-    });
+    }];
     let mut t = build(room(w, w), objects, w, w, P2::new(16.5, 16.5), Config::default());
     assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok);
     for k in 0..20000 {
@@ -436,4 +435,31 @@ fn modes_differ_only_in_their_own_action() {
         }
     }
     assert!(grasped > 20, "only {grasped} grasps: the comparison must include held motions");
+}
+
+/// The trace hash of a long recorded run is the same in a fresh process (run-to-run
+/// determinism, as Box2D's determinism test; a process-seeded hash map or an uninitialised
+/// value would show here and not in-process).
+#[test]
+fn same_trace_in_a_fresh_process() {
+    const VAR: &str = "UTAK_TRACE_CHILD";
+    let hashes: Vec<u64> = [Mode::Digital, Mode::Thesis1979, Mode::Exact, Mode::Focus]
+        .iter()
+        .enumerate()
+        .map(|(k, &m)| run(2000 + k as u64, m, 3000, false).0)
+        .collect();
+    let line = format!("TRACE {hashes:?}");
+    if std::env::var_os(VAR).is_some() {
+        println!("{line}");
+        return;
+    }
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["invariants::same_trace_in_a_fresh_process", "--exact", "--nocapture", "--test-threads=1"])
+        .env(VAR, "1")
+        .output()
+        .expect("run the test binary again");
+    let text = String::from_utf8_lossy(&out.stdout);
+    // The test harness may print its own text on the same line before ours.
+    let child = text.lines().find_map(|l| l.find("TRACE ").map(|k| &l[k..])).unwrap_or_else(|| panic!("child printed no trace:\n{text}"));
+    assert_eq!(child, line, "the child process recorded a different trace");
 }

@@ -130,12 +130,14 @@ pub(crate) enum Region<'a> {
     /// An axis-aligned square, its overlap tested by clipped area (robust also when edges
     /// lie along each other, as in grid-aligned worlds).
     Boxed(&'a [P2]),
+    /// A convex piece (a triangle of a Cartesian shape), overlap by clipped area.
+    Convex(&'a [P2]),
 }
 
 impl Region<'_> {
     fn ring(&self) -> &[P2] {
         match self {
-            Region::Inside(r) | Region::Outside(r) | Region::Boxed(r) => r,
+            Region::Inside(r) | Region::Outside(r) | Region::Boxed(r) | Region::Convex(r) => r,
         }
     }
     /// Overlap of the open interiors at a generic configuration.
@@ -143,6 +145,7 @@ impl Region<'_> {
         match *self {
             Region::Inside(q) => interiors_overlap_generic(moving, q),
             Region::Boxed(q) => clip_area(moving, q[0].x, q[0].y, q[2].x, q[2].y) > 1e-12,
+            Region::Convex(q) => clip_convex_area(moving, q) > 1e-12,
             Region::Outside(v) => {
                 let (na, nb) = (moving.len(), v.len());
                 for i in 0..na {
@@ -1114,4 +1117,74 @@ fn exact_slide_from_closer_than_the_radius_matches_oracle() {
         }
     }
     assert!(hits > 500 && oks > 500, "hits {hits}, oks {oks}");
+}
+
+/// Oracle contact of body `k` with the Cartesian obstacles cut into triangles (objects and
+/// the frame outside the verge), overlaps by clipped area: robust in aligned worlds, where
+/// shapes touch along whole edges. (Only the decomposition into triangles is borrowed from
+/// the crate; the contact and overlap computations are the oracle's.)
+fn body_contact_exact_area(t: &Tabletop, k: usize, m: Motion, tmax: f64) -> Option<Hit> {
+    let poly = t.bodies()[k].current();
+    let (w, h) = (t.width() as f64, t.height() as f64);
+    let frame = [P2::new(-2.0, -2.0), P2::new(w + 2.0, -2.0), P2::new(w + 2.0, h + 2.0), P2::new(-2.0, h + 2.0)];
+    let mut pieces = utak_tabletop::triangulate::triangles(&frame, &[t.verge()]);
+    for (n, b) in t.bodies().iter().enumerate() {
+        if n != k {
+            pieces.extend(utak_tabletop::triangulate::triangles(b.current(), &[]));
+        }
+    }
+    let mut best = None;
+    for tri in &pieces {
+        best = earlier(best, body_contact(poly, m, Region::Convex(tri), tmax));
+    }
+    best
+}
+
+/// Grid-aligned worlds in the exact mode: blocks touching edge to edge, pushes along the
+/// walls they touch, turns into flush positions; Cartesian contacts by clipped area.
+#[test]
+fn aligned_worlds_exact_mode_match_oracle() {
+    let mut rng = Rng::new(72);
+    let cfg = Config { mode: Mode::Exact, ..Config::default() };
+    let (mut acts, mut hits) = (0, 0);
+    for case in 0..250 * deep() {
+        let Some(mut t) = aligned_world(&mut rng, &cfg) else { continue };
+        if t.hold(Grasp::Any).unwrap().response != Response::Ok {
+            continue;
+        }
+        let k = t.holding().unwrap();
+        for step in 0..8 {
+            let what = format!("exact aligned case {case} step {step}");
+            let p = t.utak();
+            if obstacle_distance(&t, p, Some(k)) <= 0.01 + 1e-9 {
+                break;
+            }
+            if rng.chance(0.55) {
+                let d = (rng.range(-5.0, 5.0) * 4.0).round() / 4.0;
+                if d == 0.0 {
+                    continue;
+                }
+                let dir = rng.below(8) as f64 * std::f64::consts::FRAC_PI_4;
+                let u = direction(dir) * d.signum();
+                let dd = d.abs() + 1e-6;
+                let pt = disk_contact(&t, p, u, dd, 0.01, Some(k)).map(|s| Hit { t: s, late: 1e-9, early: 1e-9 });
+                let hit = earlier(body_contact_exact_area(&t, k, Motion::Translate(u), dd), pt);
+                let r = t.pushto(d, dir).unwrap();
+                hits += (r.response == Response::Hit) as usize;
+                assert_achieved(&format!("{what}: pushto({d}, {dir}) from {p:?}"), d.abs(), hit, cfg.epsilon, r.achieved.abs(), r.response);
+            } else {
+                let phi = (rng.below(9) as f64 - 4.0) * std::f64::consts::FRAC_PI_4;
+                if phi == 0.0 {
+                    continue;
+                }
+                let hit = body_contact_exact_area(&t, k, Motion::Rotate(p, phi > 0.0), phi.abs());
+                let r_max = t.bodies()[k].current().iter().map(|&v| (v - p).norm()).fold(0.0, f64::max);
+                let r = t.turn(phi).unwrap();
+                hits += (r.response == Response::Hit) as usize;
+                assert_achieved(&format!("{what}: turn({phi}) about {p:?}"), phi.abs(), hit, cfg.epsilon / r_max, r.achieved.abs(), r.response);
+            }
+            acts += 1;
+        }
+    }
+    assert!(acts > 800 && hits > acts / 5, "actions {acts}, hits {hits}");
 }

@@ -31,7 +31,7 @@ pub(crate) struct Rng(u64);
 
 impl Rng {
     pub(crate) fn new(seed: u64) -> Rng {
-        Rng(seed ^ 0x5eed_0f_7ab1e70f)
+        Rng(seed ^ 0x005e_ed0f_7ab1_e70f)
     }
     pub(crate) fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9e3779b97f4a7c15);
@@ -91,6 +91,47 @@ pub(crate) fn clip_area(poly: &[P2], x0: f64, y0: f64, x1: f64, y1: f64) -> f64 
             if (fa >= 0.0) != (fb >= 0.0) {
                 let s = fa / (fa - fb);
                 out.push(a + (b - a) * s);
+            }
+        }
+        cur = out;
+    }
+    if cur.len() < 3 {
+        0.0
+    } else {
+        area(&cur)
+    }
+}
+
+/// Sutherland-Hodgman clip of `poly` against a convex ring (either orientation); returns the
+/// area left. Computed relative to the ring's first vertex, as [`clip_area`] is.
+pub(crate) fn clip_convex_area(poly: &[P2], convex: &[P2]) -> f64 {
+    let o = convex[0];
+    let mut win: Vec<P2> = convex.iter().map(|&p| p - o).collect();
+    let n = win.len();
+    let mut a2 = 0.0;
+    for k in 0..n {
+        a2 += win[k].cross(win[(k + 1) % n]);
+    }
+    if a2 < 0.0 {
+        win.reverse();
+    }
+    let mut cur: Vec<P2> = poly.iter().map(|&p| p - o).collect();
+    for k in 0..n {
+        if cur.is_empty() {
+            return 0.0;
+        }
+        let (a, b) = (win[k], win[(k + 1) % n]);
+        let f = |p: P2| (b - a).cross(p - a);
+        let mut out = Vec::with_capacity(cur.len() + 4);
+        let m = cur.len();
+        for q in 0..m {
+            let (x, y) = (cur[q], cur[(q + 1) % m]);
+            let (fx, fy) = (f(x), f(y));
+            if fx >= 0.0 {
+                out.push(x);
+            }
+            if (fx >= 0.0) != (fy >= 0.0) {
+                out.push(x + (y - x) * (fx / (fx - fy)));
             }
         }
         cur = out;

@@ -315,14 +315,22 @@ impl Tabletop {
             if j < 0 || j >= h {
                 continue;
             }
-            let start = j as usize * self.w + (i_lo + a0 as i64) as usize;
-            let cells = &self.owner[start..start + (a1 - a0)];
-            *row = if let Ok(full) = <&[u16; WINDOW]>::try_from(cells) {
-                occupied_bits(full)
+            let base = j as usize * self.w;
+            *row = if self.w >= WINDOW {
+                // Read a whole row of 32 TABLE squares that holds the window's on-TABLE part,
+                // shift it into place, and set the off-TABLE columns (verge).
+                let s = i_lo.clamp(0, w - WINDOW as i64);
+                let cells: &[u16; WINDOW] = self.owner[base + s as usize..][..WINDOW].try_into().expect("32 squares");
+                let bits = occupied_bits(cells);
+                let d = i_lo - s;
+                let shifted = if d >= 0 { bits >> d } else { bits << -d };
+                let on = (((1u64 << (a1 - a0)) - 1) as u32) << a0;
+                (shifted & on) | !on
             } else {
-                // Part of the row is off the TABLE: pad it with verge to a whole row.
+                // A TABLE narrower than the window: pad the row with verge.
+                let start = base + (i_lo + a0 as i64) as usize;
                 let mut padded = [VERGE; WINDOW];
-                padded[a0..a1].copy_from_slice(cells);
+                padded[a0..a1].copy_from_slice(&self.owner[start..start + (a1 - a0)]);
                 occupied_bits(&padded)
             };
         }

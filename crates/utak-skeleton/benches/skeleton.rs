@@ -53,8 +53,9 @@ fn bench(c: &mut Criterion) {
         });
         g.bench_with_input(BenchmarkId::new("ridge-following", n), &n, |b, _| {
             b.iter(|| {
+                let band = utak_skeleton::ridge::coarse(&grid, &h, &r, Some(&p));
                 let mut hg = HalfGrid::new(&grid);
-                hg.mark(&grid, &r, Some(&p));
+                hg.mark(&grid, &band, &r, Some(&p));
                 hg.thin(&grid, &h);
                 hg
             })

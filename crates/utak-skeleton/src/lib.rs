@@ -168,7 +168,8 @@ impl Skeleton {
             }
         };
         let mut hg = HalfGrid::new(&grid);
-        hg.mark(&grid, &ridge, points.as_ref());
+        let band = ridge::coarse(&grid, &heights, &ridge, points.as_ref());
+        hg.mark(&grid, &band, &ridge, points.as_ref());
         hg.thin(&grid, &heights);
         let graph = SkeletalGraph::from_half_grid(&hg, &grid, &heights);
         let half_w = hg.w;

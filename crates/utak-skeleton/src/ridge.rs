@@ -104,6 +104,103 @@ fn components(set: &[usize], adj: impl Fn(usize, usize) -> bool) -> Vec<Vec<usiz
     out
 }
 
+/// The coarse pass of ridge-following: the same removal of simple points, lowest first, on
+/// the network's cells instead of the half-grid, keeping the ridge cells and both cells of
+/// every constructed ridge point. What remains is a band around the ridge with the topology
+/// of the free region; the half-grid is then built on that band only, which spares the fine
+/// pass most of the image. Returns the kept cells (a padded mask).
+///
+/// ```
+/// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights, ridge::coarse};
+/// let g = Grid::from_labels(&[0; 9], 3, 3).unwrap();
+/// let h = Heights::compute(&g, Connectivity::C8);
+/// let mut ridge = vec![false; g.labels.len()];
+/// ridge[g.index(1, 1)] = true;
+/// let kept = coarse(&g, &h, &ridge, None);
+/// assert_eq!(kept.iter().filter(|&&k| k).count(), 1);
+/// ```
+pub fn coarse(g: &Grid, h: &Heights, cells: &[bool], pts: Option<&RidgePoints>) -> Vec<bool> {
+    let table = simple_table();
+    let n = g.labels.len();
+    let pw = g.pw;
+    let mut st = vec![0u8; n];
+    for p in g.interior() {
+        if g.labels[p] == 0 {
+            st[p] = IN | if cells[p] { ANCHOR } else { 0 };
+        }
+    }
+    if let Some(r) = pts {
+        for p in g.interior() {
+            if r.east[p] {
+                st[p] |= ANCHOR;
+                st[p + 1] |= ANCHOR;
+            }
+            if r.south[p] {
+                st[p] |= ANCHOR;
+                st[p + pw] |= ANCHOR;
+            }
+        }
+    }
+    let q = |p: usize| (4.0 * h.value[p]).min(u16::MAX as f64) as usize;
+    let mut counts = vec![0u32; 1 << 16];
+    for p in g.interior() {
+        if st[p] & (IN | ANCHOR) == IN {
+            counts[q(p)] += 1;
+        }
+    }
+    let nb = counts.iter().rposition(|&c| c > 0).map_or(0, |b| b + 1);
+    let mut start = vec![0u32; nb + 1];
+    for b in 0..nb {
+        start[b + 1] = start[b] + counts[b];
+    }
+    let mut fill = start.clone();
+    let mut order = vec![0u32; start[nb] as usize];
+    for p in g.interior() {
+        if st[p] & (IN | ANCHOR) == IN {
+            let b = q(p);
+            order[fill[b] as usize] = p as u32;
+            fill[b] += 1;
+        }
+    }
+    let nbrs = |p: usize| [p + 1, p + 1 - pw, p - pw, p - 1 - pw, p - 1, p - 1 + pw, p + pw, p + 1 + pw];
+    let mask = |st: &[u8], p: usize| {
+        nbrs(p).iter().enumerate().fold(0u8, |m, (k, &y)| m | (st[y] & IN) << k)
+    };
+    let mut queue: Vec<u32> = Vec::new();
+    let visit = |st: &mut [u8], p: usize, queue: &mut Vec<u32>| {
+        let s = st[p];
+        if s & IN == 0 {
+            return;
+        }
+        st[p] = s | DONE;
+        if !table[mask(st, p) as usize] {
+            return;
+        }
+        st[p] &= !IN;
+        for y in nbrs(p) {
+            let t = st[y];
+            if t & (IN | ANCHOR | DONE | QUEUED) == IN | DONE {
+                st[y] = t | QUEUED;
+                queue.push(y as u32);
+            }
+        }
+    };
+    for b in 0..nb {
+        for &p in &order[start[b] as usize..start[b + 1] as usize] {
+            visit(&mut st, p as usize, &mut queue);
+        }
+        let mut head = 0;
+        while head < queue.len() {
+            let p = queue[head] as usize;
+            head += 1;
+            st[p] &= !QUEUED;
+            visit(&mut st, p, &mut queue);
+        }
+        queue.clear();
+    }
+    st.iter().map(|&s| s & IN != 0).collect()
+}
+
 impl HalfGrid {
     /// An empty half-grid over the padded network.
     ///
@@ -117,11 +214,12 @@ impl HalfGrid {
         HalfGrid { w, h, state: vec![0; w * h] }
     }
 
-    /// Mark free points and anchors: `cells` are the ridge cells, `pts` the constructed ridge
+    /// Mark free points and anchors: `keep` are the cells taken as free (the free cells, or
+    /// what [`coarse`] kept of them), `cells` the ridge cells, `pts` the constructed ridge
     /// points (if any).
-    pub fn mark(&mut self, g: &Grid, cells: &[bool], pts: Option<&RidgePoints>) {
+    pub fn mark(&mut self, g: &Grid, keep: &[bool], cells: &[bool], pts: Option<&RidgePoints>) {
         let pw = g.pw;
-        let f = |p: usize| g.labels[p] == 0;
+        let f = |p: usize| keep[p];
         for py in 1..g.ph - 1 {
             for px in 1..pw - 1 {
                 let p = py * pw + px;
@@ -232,6 +330,12 @@ impl HalfGrid {
             for px in 1..g.pw - 1 {
                 let p = py * g.pw + px;
                 let x = 2 * py * self.w + 2 * px;
+                // Only a kept cell has points of the band at or right/below it.
+                if self.state[x] & IN == 0 && self.state[x + 1] & IN == 0
+                    && self.state[x + self.w] & IN == 0 && self.state[x + self.w + 1] & IN == 0
+                {
+                    continue;
+                }
                 let (a, b, c, d) = (v[p], v[p + 1], v[p + g.pw], v[p + g.pw + 1]);
                 let keys = [
                     (x, q(4.0 * a)),
@@ -240,9 +344,9 @@ impl HalfGrid {
                     (x + self.w + 1, q(a + b + c + d)),
                 ];
                 for (y, k) in keys {
-                    out[y] = k;
                     let s = self.state[y];
                     if s & IN != 0 {
+                        out[y] = k;
                         if s & ANCHOR != 0 {
                             anchors.push((k, y as u32));
                         } else {

@@ -246,6 +246,28 @@ proptest! {
     }
 
     #[test]
+    fn impression_of_any_window_is_the_count_per_field(rows in prop::array::uniform32(any::<u32>()), density in 0u32..4) {
+        // About 1/4, 1/2, 3/4 or 7/8 of the squares set, so sparse and dense fields (and
+        // every graylevel) occur.
+        let rows: [u32; 32] = std::array::from_fn(|j| match density {
+            0 => rows[j] & rows[(j + 7) % 32],
+            1 => rows[j],
+            2 => rows[j] | rows[(j + 3) % 32],
+            _ => rows[j] | rows[(j + 3) % 32] | rows[(j + 11) % 32],
+        });
+        let r = RetinalImpression::from_window(&rows);
+        for (k, f) in RETINAL_FIELDS.iter().enumerate() {
+            let mut n = 0;
+            for b in 0..f.size as i32 {
+                for a in 0..f.size as i32 {
+                    n += (rows[(f.dy + b + 15) as usize] >> (f.dx + a + 15)) & 1;
+                }
+            }
+            prop_assert_eq!(r.levels[k], graylevel(n, f.size * f.size), "field {} {:?}", k, f);
+        }
+    }
+
+    #[test]
     fn window_bits_are_the_occupied_squares(seed in any::<u64>(), ci in -40i64..100, cj in -40i64..100) {
         let t = random_world(seed);
         let rows = t.retinal_window(ci, cj);

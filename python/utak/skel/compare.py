@@ -58,6 +58,8 @@ def catalogue(n: int = 96) -> dict[str, npt.NDArray[np.int32]]:
         maze[8 * y0 + 2 : 8 * y1 + 7, 8 * x0 + 2 : 8 * x1 + 7] = 0
         stack.append((ny, nx_))
     out["maze (corridors of width 5)"] = maze
+    noise = (np.random.default_rng(0).random((n, n)) < 0.03).astype(np.int32)
+    out["scattered single cells (3%)"] = noise
     return out
 
 

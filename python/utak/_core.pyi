@@ -192,7 +192,7 @@ class ShapeScreen:
         rotation: float,
         resolution: float,
         verge: npt.NDArray[np.float64] | None = None,
-        skeleton: str = "skel3",
+        skeleton: str = "feature",
     ) -> ShapeScreen: ...
     @property
     def size(self) -> tuple[int, int]: ...

@@ -128,7 +128,7 @@ impl PyRoute {
 impl PyScreen {
     /// Project named polygons (and optionally a verge) through a window.
     #[new]
-    #[pyo3(signature = (names, polygons, origin, width, height, rotation, resolution, verge=None, skeleton="skel3"))]
+    #[pyo3(signature = (names, polygons, origin, width, height, rotation, resolution, verge=None, skeleton="feature"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,

@@ -31,6 +31,7 @@ pub mod findspace;
 pub mod homotopy;
 pub mod passage;
 pub mod pathfind;
+pub mod pathgraph;
 pub mod rope;
 pub mod screen;
 pub mod shortest;

@@ -18,14 +18,14 @@
 
 use crate::describe::{self, Step};
 use crate::distance::FeatureMap;
-use crate::homotopy::{Cuts, Words};
+use crate::homotopy::Cuts;
 use crate::passage::Passage;
+use crate::pathgraph::PathGraph;
 use crate::rope;
 use crate::screen::{Screen, VERGE};
 use crate::skeletal::{FeatureSkeleton, Skeletal};
 use crate::{fault, Result};
-use std::cmp::Reverse;
-use std::collections::{BinaryHeap, HashMap, VecDeque};
+use std::collections::{HashMap, VecDeque};
 use std::sync::Arc;
 use utak_tabletop::geom::P2;
 
@@ -113,13 +113,6 @@ impl Route {
     }
 }
 
-#[derive(Clone, Copy, Debug)]
-struct Edge {
-    to: u32,
-    len: f64,
-    letter: i32,
-    passage: u32,
-}
 
 const STEPS: [(i64, i64); 8] = [(0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -1), (-1, 0), (-1, 1)];
 
@@ -132,10 +125,9 @@ pub struct Planner {
     skel: Box<dyn Skeletal>,
     /// Its holes and cuts.
     pub cuts: Cuts,
-    node: Vec<u32>,
-    cell: Vec<u32>,
-    adj_start: Vec<u32>,
-    adj: Vec<Edge>,
+    on: Vec<bool>,
+    /// The pathgraph searched.
+    pub pathgraph: PathGraph,
     /// Passages found by re-projection where objects touch ([`crate::passage`]).
     pub passages: Vec<Passage>,
 }
@@ -166,32 +158,25 @@ impl Planner {
     fn build(screen: Arc<Screen>, features: FeatureMap, skel: Box<dyn Skeletal>) -> Planner {
         let cuts = Cuts::new(&screen);
         let (w, h) = (screen.width(), screen.height());
+        let timing = std::env::var_os("UTAK_SHAPE_TIMING").is_some();
+        let t0 = std::time::Instant::now();
+        let lap = |what: &str| {
+            if timing {
+                eprintln!("planner: {what} at {:.3}s", t0.elapsed().as_secs_f64());
+            }
+        };
         let mut on: Vec<bool> = (0..w * h).map(|idx| screen.is_free(idx) && skel.is_skeletal(idx)).collect();
+        lap("mask");
         bridge(&screen, &mut on);
-        let mut node = vec![u32::MAX; w * h];
-        let mut cell = Vec::new();
-        for idx in 0..w * h {
-            if on[idx] {
-                node[idx] = cell.len() as u32;
-                cell.push(idx as u32);
-            }
-        }
-        let mut p = Planner { screen, features, skel, cuts, node, cell, adj_start: vec![0], adj: Vec::new(), passages: Vec::new() };
-        for n in 0..p.cell.len() {
-            let c = p.cell[n] as usize;
-            let (i, j) = ((c % w) as i64, (c / w) as i64);
-            for (di, dj) in STEPS {
-                if let Some(m) = p.step(i, j, di, dj) {
-                    if p.node[m] != u32::MAX {
-                        let len = if di != 0 && dj != 0 { std::f64::consts::SQRT_2 } else { 1.0 };
-                        let letter = p.cuts.crossing((i as usize, j as usize), (m % w, m / w)).unwrap_or(0);
-                        p.adj.push(Edge { to: p.node[m], len, letter, passage: u32::MAX });
-                    }
-                }
-            }
-            p.adj_start.push(p.adj.len() as u32);
-        }
-        p
+        lap("bridge");
+        crate::pathgraph::thin(&screen, &mut on);
+        lap("thin");
+        bridge(&screen, &mut on);
+        lap("bridge again");
+        let cs = screen.window.cell_size();
+        let pathgraph = PathGraph::build(&screen, &cuts, &on, &|c| features.cell_clearance(c) * cs);
+        lap("pathgraph");
+        Planner { screen, features, skel, cuts, on, pathgraph, passages: Vec::new() }
     }
     /// The skeleton used.
     pub fn skeleton(&self) -> &dyn Skeletal {
@@ -199,11 +184,11 @@ impl Planner {
     }
     /// Whether a cell is in the search graph (skeletal, or a bridge between skeleton pieces).
     pub fn is_node(&self, idx: usize) -> bool {
-        self.node[idx] != u32::MAX
+        self.on[idx]
     }
     /// Number of skeletal cells in the search graph.
     pub fn skeletal_cells(&self) -> usize {
-        self.cell.len()
+        self.on.iter().filter(|&&b| b).count()
     }
     /// The cell one step from `(i, j)`, if it is free and the step is allowed.
     fn step(&self, i: i64, j: i64, di: i64, dj: i64) -> Option<usize> {
@@ -234,18 +219,14 @@ impl Planner {
         let g = self.attach(q.goal, "goal", q.radius)?;
         let r = q.radius;
         let (Some(sc), Some(gc)) = (self.climb(s, r), self.climb(g, r)) else { return Ok(vec![]) };
-        let (sn, gn) = (self.node[*sc.last().unwrap()], self.node[*gc.last().unwrap()]);
-        let paths = self.search(sn, gn, q.k, r);
+        let (sn, gn) = (*sc.last().unwrap(), *gc.last().unwrap());
+        let cs = self.screen.window.cell_size();
+        let clear = |c: usize| self.features.cell_clearance(c) * cs;
+        let paths = self.pathgraph.search(&self.screen, &self.cuts, sn, gn, q.k, r, &clear, 2 * q.k + 2);
         let mut routes = Vec::new();
-        for nodes in paths {
+        for mid in paths {
             let mut cells: Vec<usize> = sc.clone();
-            let mut k = 0;
-            while k + 1 < nodes.len() {
-                let (a, b) = (nodes[k], nodes[k + 1]);
-                cells.push(self.cell[b as usize] as usize);
-                let _ = a;
-                k += 1;
-            }
+            cells.extend(mid.into_iter().skip(1));
             cells.extend(gc.iter().rev().skip(1));
             routes.push(self.route(cells, q)?);
         }
@@ -253,7 +234,8 @@ impl Planner {
         Ok(routes)
     }
 
-    fn attach(&self, p: P2, what: &str, r: f64) -> Result<usize> {
+    #[doc(hidden)]
+    pub fn attach(&self, p: P2, what: &str, r: f64) -> Result<usize> {
         let scr = &self.screen;
         if !p.is_finite() {
             return fault(format!("{what} ({}, {}) must be finite numbers", p.x, p.y));
@@ -289,12 +271,13 @@ impl Planner {
     }
 
     /// Climb the fall-line from cell `c` to the skeleton (V.3); cells in order.
-    fn climb(&self, c: usize, r: f64) -> Option<Vec<usize>> {
+    #[doc(hidden)]
+    pub fn climb(&self, c: usize, r: f64) -> Option<Vec<usize>> {
         let w = self.screen.width();
         let mut chain = vec![c];
         let mut cur = c;
         loop {
-            if self.node[cur] != u32::MAX && self.fits(cur, r) {
+            if self.on[cur] && self.fits(cur, r) {
                 return Some(chain);
             }
             let (i, j) = ((cur % w) as i64, (cur / w) as i64);
@@ -320,7 +303,7 @@ impl Planner {
         let mut queue = VecDeque::from([cur]);
         prev.insert(cur, cur);
         while let Some(x) = queue.pop_front() {
-            if self.node[x] != u32::MAX && self.fits(x, r) {
+            if self.on[x] && self.fits(x, r) {
                 let mut tail = vec![x];
                 let mut y = x;
                 while y != cur {
@@ -343,89 +326,6 @@ impl Planner {
             }
         }
         None
-    }
-
-    /// The k best skeletal node paths of distinct words from `s` to `t`.
-    fn search(&self, s: u32, t: u32, k: usize, r: f64) -> Vec<Vec<u32>> {
-        let w = self.screen.width();
-        let xy = |n: u32| {
-            let c = self.cell[n as usize] as usize;
-            ((c % w) as f64, (c / w) as f64)
-        };
-        let (tx, ty) = xy(t);
-        let h = |n: u32| {
-            let (x, y) = xy(n);
-            (x - tx).hypot(y - ty)
-        };
-        let mut words = Words::new();
-        // Labels: (node, word, g, previous label).
-        let mut labels: Vec<(u32, u32, f64, u32)> = vec![(s, Words::EMPTY, 0.0, u32::MAX)];
-        let mut count: HashMap<u32, usize> = HashMap::new();
-        let mut settled: std::collections::HashSet<(u32, u32)> = Default::default();
-        let mut best: HashMap<(u32, u32), f64> = HashMap::new();
-        let mut heap = BinaryHeap::new();
-        heap.push(Reverse((h(s).to_bits(), 0u32)));
-        let mut found = Vec::new();
-        // Routes that wind round an obstacle (revisit a cell) are distinct classes too, but no
-        // one wants them: they are skipped, and k + 2 spare labels per cell make room for the
-        // simple routes behind them.
-        let cap = 2 * k + 2;
-        while let Some(Reverse((_, li))) = heap.pop() {
-            let (n, wd, g, _) = labels[li as usize];
-            if settled.contains(&(n, wd)) || count.get(&n).copied().unwrap_or(0) >= cap {
-                continue;
-            }
-            settled.insert((n, wd));
-            *count.entry(n).or_insert(0) += 1;
-            if n == t && self.simple(&labels, li) {
-                found.push(li);
-                if found.len() == k {
-                    break;
-                }
-            }
-            for e in &self.adj[self.adj_start[n as usize] as usize..self.adj_start[n as usize + 1] as usize] {
-                if !self.fits(self.cell[e.to as usize] as usize, r) {
-                    continue;
-                }
-                let nw = if e.letter != 0 { words.push(wd, e.letter) } else { wd };
-                let key = (e.to, nw);
-                if settled.contains(&key) || count.get(&e.to).copied().unwrap_or(0) >= cap {
-                    continue;
-                }
-                let ng = g + e.len;
-                if best.get(&key).is_some_and(|&b| b <= ng) {
-                    continue;
-                }
-                best.insert(key, ng);
-                labels.push((e.to, nw, ng, li));
-                heap.push(Reverse(((ng + h(e.to)).to_bits(), (labels.len() - 1) as u32)));
-                let _ = e.passage;
-            }
-        }
-        found
-            .into_iter()
-            .map(|mut li| {
-                let mut path = Vec::new();
-                while li != u32::MAX {
-                    path.push(labels[li as usize].0);
-                    li = labels[li as usize].3;
-                }
-                path.reverse();
-                path
-            })
-            .collect()
-    }
-
-    /// Whether the label's path visits each skeletal cell once.
-    fn simple(&self, labels: &[(u32, u32, f64, u32)], mut li: u32) -> bool {
-        let mut seen = std::collections::HashSet::new();
-        while li != u32::MAX {
-            if !seen.insert(labels[li as usize].0) {
-                return false;
-            }
-            li = labels[li as usize].3;
-        }
-        true
     }
 
     /// Assemble, tighten and describe a route from its cells.
@@ -556,33 +456,16 @@ fn neighbours(scr: &Screen, c: usize, mut f: impl FnMut(usize)) {
     }
 }
 
-/// Make the skeleton of every connected free region connected: in each region the largest
-/// skeleton component is kept as the trunk and every other piece (a spur the ridge test broke
-/// off near a corner, or a piece of ridge past a gap) is joined to it by the shortest chain
-/// of free cells, found by breadth-first search from the piece.
+/// Make the skeleton of every connected free region connected. Pieces are taken from the
+/// smallest up; each is joined, by the shortest chain of free cells found by breadth-first
+/// search, to the nearest cell of a larger piece (a spur the ridge test broke off near a
+/// corner, or a piece of ridge past a gap). The largest piece of each free region finds no
+/// larger one and stays as it is; the search then covers that region once.
 fn bridge(scr: &Screen, on: &mut [bool]) {
     let n = on.len();
-    let mut region = vec![u32::MAX; n];
-    let mut stack = Vec::new();
-    let mut nr = 0;
-    for s in 0..n {
-        if !scr.is_free(s) || region[s] != u32::MAX {
-            continue;
-        }
-        region[s] = nr;
-        stack.push(s);
-        while let Some(c) = stack.pop() {
-            neighbours(scr, c, |m| {
-                if region[m] == u32::MAX {
-                    region[m] = nr;
-                    stack.push(m);
-                }
-            });
-        }
-        nr += 1;
-    }
     let mut comp = vec![u32::MAX; n];
     let mut members: Vec<Vec<usize>> = Vec::new();
+    let mut stack = Vec::new();
     for s in 0..n {
         if !on[s] || comp[s] != u32::MAX {
             continue;
@@ -602,77 +485,49 @@ fn bridge(scr: &Screen, on: &mut [bool]) {
         }
         members.push(cells);
     }
-    let mut trunk: HashMap<u32, u32> = HashMap::new();
-    for (k, cells) in members.iter().enumerate() {
-        let r = region[cells[0]];
-        let t = trunk.entry(r).or_insert(k as u32);
-        if members[*t as usize].len() < cells.len() {
-            *t = k as u32;
-        }
-    }
-    // Pieces joined to their trunk take its id, so later pieces may join through them.
-    let mut joined: Vec<bool> = (0..members.len()).map(|k| trunk.get(&region[members[k][0]]) == Some(&(k as u32))).collect();
-    let mut prev: HashMap<usize, usize> = HashMap::new();
-    for k in 0..members.len() {
-        if joined[k] {
-            continue;
-        }
-        prev.clear();
+    // Rank: size, then id; a piece joins any piece of higher rank.
+    let rank: Vec<(usize, u32)> = members.iter().enumerate().map(|(k, m)| (m.len(), k as u32)).collect();
+    let mut order: Vec<usize> = (0..members.len()).collect();
+    order.sort_by_key(|&k| rank[k]);
+    // Breadth-first search state reused between pieces: a generation stamp per cell.
+    let mut stamp = vec![0u32; n];
+    let mut prev = vec![0u32; n];
+    let mut gen = 0u32;
+    for &k in order.iter().take(order.len().saturating_sub(1)) {
+        gen += 1;
         let mut queue: VecDeque<usize> = VecDeque::new();
         for &c in &members[k] {
-            prev.insert(c, c);
+            stamp[c] = gen;
+            prev[c] = c as u32;
             queue.push_back(c);
         }
         let mut hit = None;
         while let Some(c) = queue.pop_front() {
-            if on[c] && comp[c] != k as u32 && joined[comp[c] as usize] {
+            if on[c] && comp[c] != k as u32 && rank[comp[c] as usize] > rank[k] {
                 hit = Some(c);
                 break;
             }
             neighbours(scr, c, |m| {
-                if let std::collections::hash_map::Entry::Vacant(e) = prev.entry(m) {
-                    e.insert(c);
+                if stamp[m] != gen {
+                    stamp[m] = gen;
+                    prev[m] = c as u32;
                     queue.push_back(m);
                 }
             });
         }
         if let Some(mut c) = hit {
-            while prev[&c] != c {
-                c = prev[&c];
-                if !on[c] {
-                    on[c] = true;
-                    comp[c] = k as u32;
-                }
+            // The joined piece takes the rank of the piece it reached.
+            let into = comp[c];
+            while prev[c] as usize != c {
+                c = prev[c] as usize;
+                on[c] = true;
+                comp[c] = into;
             }
-        }
-        joined[k] = true;
-    }
-}
-
-#[doc(hidden)]
-impl Planner {
-    /// Debugging aid: whether start and goal climbed, and their skeletal nodes.
-    pub fn debug_attach(&self, q: &Query) -> (Option<usize>, Option<usize>) {
-        let s = self.attach(q.start, "start", q.radius).unwrap();
-        let g = self.attach(q.goal, "goal", q.radius).unwrap();
-        (self.climb(s, q.radius).map(|c| *c.last().unwrap()), self.climb(g, q.radius).map(|c| *c.last().unwrap()))
-    }
-    /// Debugging aid: skeleton components (by BFS on the search graph) of every node.
-    pub fn debug_components(&self) -> Vec<u32> {
-        let n = self.cell.len();
-        let mut comp = vec![u32::MAX; n];
-        let mut c = 0;
-        for s in 0..n {
-            if comp[s] != u32::MAX { continue; }
-            let mut st = vec![s];
-            comp[s] = c;
-            while let Some(x) = st.pop() {
-                for e in &self.adj[self.adj_start[x] as usize..self.adj_start[x + 1] as usize] {
-                    if comp[e.to as usize] == u32::MAX { comp[e.to as usize] = c; st.push(e.to as usize); }
-                }
+            for &m in &members[k] {
+                comp[m] = into;
             }
-            c += 1;
+            let moved = std::mem::take(&mut members[k]);
+            members[into as usize].extend(moved);
         }
-        comp
     }
 }

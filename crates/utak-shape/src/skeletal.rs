@@ -121,7 +121,7 @@ impl Skeletal for FeatureSkeleton {
 
 /// The thesis's skeleton (SKEL-3 on the 8-connected network, V.2.4-V.2.5) from
 /// `utak-skeleton`, seen as cells: a cell is skeletal when a vertex of the skeletal graph
-/// (a ridge cell at its centre, or a constructed ridge point on one of its edges) touches it.
+/// (a ridge cell at its centre, or a constructed ridge point on one of its edges) rounds to it.
 ///
 /// ```
 /// use utak_shape::{screen::{Screen, Window}, skeletal::{ThesisSkeleton, Skeletal}};
@@ -148,15 +148,13 @@ impl ThesisSkeleton {
         let labels: Vec<i32> = cells.iter().map(|&c| if c == 0 { 0 } else { sets[c as usize][0] as i32 + 1 }).collect();
         let sk = utak_skeleton::Skeleton::compute_labels(&labels, w, h, utak_skeleton::Options::default()).map_err(crate::ShapeError)?;
         let mut mask = vec![false; w * h];
+        // Each vertex marks the cell it rounds to: graph neighbours are at most half a cell
+        // apart, so their cells stay 8-adjacent and the mask stays connected.
         for p in &sk.graph.pos {
-            let (x, y) = (p[0], p[1]);
-            for i in [x.floor(), x.ceil()] {
-                for j in [y.floor(), y.ceil()] {
-                    if i >= 0.0 && j >= 0.0 && (i as usize) < w && (j as usize) < h {
-                        let c = j as usize * w + i as usize;
-                        mask[c] = scr.is_free(c);
-                    }
-                }
+            let (i, j) = (p[0].round(), p[1].round());
+            if i >= 0.0 && j >= 0.0 && (i as usize) < w && (j as usize) < h {
+                let c = j as usize * w + i as usize;
+                mask[c] = scr.is_free(c);
             }
         }
         Ok(ThesisSkeleton { skeleton: sk, mask, w, h })

@@ -31,9 +31,10 @@ class Screen:
         Cells per world unit.
     verge : (m, 2) array_like, optional
         A bounding polygon: outside it, and on its boundary, is verge.
-    skeleton : {"skel3", "feature"}, optional
-        The skeleton path-finding uses: the thesis's SKEL-3 (:func:`utak.skeleton`), or the
-        contact-discontinuity skeleton of the exact Euclidean feature transform.
+    skeleton : {"feature", "skel3"}, optional
+        The skeleton path-finding uses: the contact-discontinuity skeleton of the exact
+        Euclidean feature transform (default: fast, few spurs), or the thesis's SKEL-3
+        (:func:`utak.skeleton`, slower to prepare and with every digitisation branch).
 
     Notes
     -----
@@ -63,7 +64,7 @@ class Screen:
         rotation: float = 0.0,
         resolution: float = 1.0,
         verge: Any = None,
-        skeleton: str = "skel3",
+        skeleton: str = "feature",
     ) -> None:
         if not isinstance(polygons, Mapping):
             raise ValueError(f"polygons: expected a mapping of name to points, got {type(polygons).__name__}")
@@ -88,7 +89,7 @@ class Screen:
         polygons: Mapping[str, Any],
         bounds: tuple[float, float, float, float],
         resolution: float = 1.0,
-        skeleton: str = "skel3",
+        skeleton: str = "feature",
     ) -> Screen:
         """Project named polygons over the rectangle ``bounds = (x0, y0, x1, y1)``; outside it
         is obstacle.
@@ -131,7 +132,7 @@ class Screen:
         world: Any,
         resolution: float = 1.0,
         window: tuple[float, float, float, float, float] | None = None,
-        skeleton: str = "skel3",
+        skeleton: str = "feature",
     ) -> Screen:
         """Project a world (a :class:`utak.World`, or anything with ``size``, ``verge`` and
         ``objects`` whose items have ``name`` and ``polygon``) onto a screen.

@@ -15,20 +15,6 @@ fn best_of_k_routes(thesis: bool) {
             let (s, g) = (free_point(&mut rng, &scr, size, 1.0), free_point(&mut rng, &scr, size, 1.0));
             let (_, exact) = shortest_path(&scr.cartesian, s, g).expect("room is connected");
             let routes = planner.find(&Query::new(s, g).k(4)).unwrap();
-            if routes.is_empty() {
-                let q = Query::new(s, g);
-                let (a, b) = planner.debug_attach(&q);
-                let comp = planner.debug_components();
-                let mut sizes = std::collections::BTreeMap::new();
-                for &c in &comp { *sizes.entry(c).or_insert(0) += 1; }
-                eprintln!("attach {:?} {:?} comps {:?} s {:?} g {:?}", a, b, sizes, s, g);
-                let w = scr.width();
-                let sk = planner.skeleton();
-                for j in (0..scr.height()).rev() {
-                    let row: String = (0..w).map(|i| { let k = scr.index(i, j); if !scr.is_free(k) { '#' } else if sk.is_skeletal(k) { 'o' } else { '.' } }).collect();
-                    eprintln!("{row}");
-                }
-            }
             assert!(!routes.is_empty(), "seed {seed}: no route");
             for r in &routes {
                 for w in r.laid.windows(2) {
@@ -62,4 +48,14 @@ fn best_of_k_routes_matches_the_exact_shortest_path_feature_skeleton() {
 #[test]
 fn best_of_k_routes_matches_the_exact_shortest_path_thesis_skeleton() {
     best_of_k_routes(true);
+}
+
+/// A 10 x 10 room with one block: both ways round it are found from corner to corner.
+#[test]
+fn small_room_with_one_block_has_two_routes() {
+    use utak_shape::P2;
+    let block = vec![P2::new(4.0, 2.0), P2::new(6.0, 2.0), P2::new(6.0, 8.0), P2::new(4.0, 8.0)];
+    let scr = screen(&[("ob1".into(), block)], 10.0, 1.0);
+    let routes = Planner::new(scr.clone()).find(&Query::new(P2::new(1.0, 1.0), P2::new(8.0, 8.0)).k(2)).unwrap();
+    assert_eq!(routes.len(), 2);
 }

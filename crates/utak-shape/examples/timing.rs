@@ -1,0 +1,32 @@
+//! Phase timings of the planner on a cluttered 1024-unit room (`UTAK_SHAPE_TIMING=1`).
+use utak_shape::pathfind::{Planner, Query};
+use utak_shape::screen::{Screen, Window};
+use utak_shape::P2;
+
+fn main() {
+    let res: f64 = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(4.0);
+    let thesis = std::env::args().nth(2).is_some_and(|a| a == "skel3");
+    let mut objs = Vec::new();
+    let mut seed = 1u64;
+    let mut rnd = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for k in 0..30 {
+        let (cx, cy, r) = (60.0 + 900.0 * rnd(), 60.0 + 900.0 * rnd(), 20.0 + 30.0 * rnd());
+        let poly: Vec<P2> = (0..6).map(|m| {
+            let a = std::f64::consts::TAU * (m as f64 + 0.3 * rnd()) / 6.0;
+            P2::new(cx + r * a.cos(), cy + r * a.sin())
+        }).collect();
+        objs.push((format!("ob{k}"), poly));
+    }
+    let t = std::time::Instant::now();
+    let scr = Screen::from_polygons(&objs, Window::bounds(0.0, 0.0, 1024.0, 1024.0, res)).unwrap();
+    eprintln!("screen {:.3}s", t.elapsed().as_secs_f64());
+    let t = std::time::Instant::now();
+    let p = if thesis { Planner::thesis(scr).unwrap() } else { Planner::new(scr) };
+    eprintln!("planner {:.3}s, {} vertices, {} chains", t.elapsed().as_secs_f64(), p.pathgraph.vertex.len(), p.pathgraph.chains.len());
+    let t = std::time::Instant::now();
+    let r = p.find(&Query::new(P2::new(20.0, 20.0), P2::new(1000.0, 1000.0)).k(3)).unwrap();
+    eprintln!("query {:.4}s, best {:.3}", t.elapsed().as_secs_f64(), r[0].length);
+}

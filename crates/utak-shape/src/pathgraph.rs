@@ -1,0 +1,468 @@
+//! The pathgraph (V.3): the skeleton reduced to its choice points.
+//!
+//! The skeletal cells are first thinned to lines one cell wide (sequential removal of simple
+//! points in raster order, keeping line ends, so the topology is kept). Cells with other than
+//! two skeletal neighbours are the vertices (junctions and ends); the chains of two-neighbour
+//! cells between them are the edges, each with its length, its least clearance and its
+//! homotopy letters. A query splits the chains its two ends climbed onto and searches only
+//! this small graph, keeping up to `cap` labels of distinct words per vertex
+//! ([`crate::pathfind`] explains why that finds the `k` best classes).
+
+use crate::homotopy::{Cuts, Words};
+use crate::screen::Screen;
+use std::cmp::Reverse;
+use std::collections::{BinaryHeap, HashMap, HashSet};
+
+pub(crate) const STEPS: [(i64, i64); 8] = [(0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -1), (-1, 0), (-1, 1)];
+
+/// An edge of the pathgraph: a chain of cells between two vertices.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chain {
+    /// Vertex at the start.
+    pub a: u32,
+    /// Vertex at the end.
+    pub b: u32,
+    /// The cells strictly between the two vertex cells, in order from `a`.
+    pub cells: Vec<u32>,
+    /// Length in cells from `a`'s cell to `b`'s.
+    pub len: f64,
+    /// Least clearance of the chain's cells (including its ends), world units.
+    pub clear: f64,
+    /// Homotopy letters crossed going from `a` to `b`, reduced.
+    pub word: Vec<i32>,
+}
+
+/// The pathgraph of a screen.
+#[derive(Clone, Debug, Default)]
+pub struct PathGraph {
+    /// The cell of each vertex.
+    pub vertex: Vec<u32>,
+    /// The chains.
+    pub chains: Vec<Chain>,
+    /// Chains at each vertex: `(chain, true)` when the vertex is its `a` end.
+    pub at: Vec<Vec<(u32, bool)>>,
+    /// Where each skeletal cell lies: a vertex, or `(chain, index in its cells)`.
+    pub place: HashMap<u32, Place>,
+    /// Chains with a dead end (a vertex of degree 1): never on a route between other
+    /// places, so the search walks them only when a route's end lies on one.
+    pub spur: Vec<bool>,
+}
+
+/// Where a skeletal cell lies in the pathgraph.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Place {
+    /// It is this vertex.
+    Vertex(u32),
+    /// It is cell `usize` of this chain.
+    Chain(u32, u32),
+}
+
+fn step_ok(scr: &Screen, i: i64, j: i64, di: i64, dj: i64) -> bool {
+    scr.free_at(i + di, j + dj) && (di == 0 || dj == 0 || scr.free_at(i + di, j) || scr.free_at(i, j + dj))
+}
+
+fn neighbours(scr: &Screen, on: &[bool], c: usize, out: &mut Vec<usize>) {
+    out.clear();
+    let w = scr.width();
+    let (i, j) = ((c % w) as i64, (c / w) as i64);
+    for (di, dj) in STEPS {
+        if step_ok(scr, i, j, di, dj) {
+            let m = scr.index((i + di) as usize, (j + dj) as usize);
+            if on[m] {
+                out.push(m);
+            }
+        }
+    }
+}
+
+fn crossing_len(scr: &Screen, a: usize, b: usize) -> f64 {
+    let w = scr.width();
+    if a % w != b % w && a / w != b / w {
+        std::f64::consts::SQRT_2
+    } else {
+        1.0
+    }
+}
+
+/// Thin a skeletal mask to lines one cell wide, keeping its topology and its line ends.
+///
+/// Border cells are peeled from the north, south, east and west in turn (a cell goes when
+/// its neighbour on that side is not skeletal, it is a simple point by Yokoi's
+/// 8-connectivity number, and it is not a line end), so a band thins to its middle.
+pub fn thin(scr: &Screen, on: &mut [bool]) {
+    let w = scr.width();
+    let mut cells: Vec<usize> = (0..on.len()).filter(|&c| on[c]).collect();
+    // Neighbours counter-clockwise from east: x1 = E, x2 = NE, x3 = N, ...
+    let ring = [(1i64, 0i64), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1)];
+    loop {
+        let mut removed = false;
+        for side in [2usize, 6, 0, 4] {
+            let mut gone = Vec::new();
+            for &c in &cells {
+                if !on[c] {
+                    continue;
+                }
+                let (i, j) = ((c % w) as i64, (c / w) as i64);
+                let mut x = [false; 8];
+                for (k, &(di, dj)) in ring.iter().enumerate() {
+                    x[k] = scr.free_at(i + di, j + dj) && on[scr.index((i + di) as usize, (j + dj) as usize)];
+                }
+                if x[side] || x.iter().filter(|&&v| v).count() <= 1 {
+                    continue;
+                }
+                let nb = |k: usize| !x[k % 8];
+                let n8: i32 = [0usize, 2, 4, 6].iter().map(|&k| nb(k) as i32 - (nb(k) && nb(k + 1) && nb(k + 2)) as i32).sum();
+                if n8 == 1 {
+                    gone.push(c);
+                }
+            }
+            // Remove one by one, re-checking, so that two cells of a two-wide band do not both go.
+            for c in gone {
+                let (i, j) = ((c % w) as i64, (c / w) as i64);
+                let mut x = [false; 8];
+                for (k, &(di, dj)) in ring.iter().enumerate() {
+                    x[k] = scr.free_at(i + di, j + dj) && on[scr.index((i + di) as usize, (j + dj) as usize)];
+                }
+                let nb = |k: usize| !x[k % 8];
+                let n8: i32 = [0usize, 2, 4, 6].iter().map(|&k| nb(k) as i32 - (nb(k) && nb(k + 1) && nb(k + 2)) as i32).sum();
+                if !x[side] && x.iter().filter(|&&v| v).count() > 1 && n8 == 1 {
+                    on[c] = false;
+                    removed = true;
+                }
+            }
+        }
+        if !removed {
+            break;
+        }
+        cells.retain(|&c| on[c]);
+    }
+}
+
+impl PathGraph {
+    /// Build from a one-cell-wide skeletal mask. `clear(cell)` is a cell's clearance.
+    pub fn build(scr: &Screen, cuts: &Cuts, on: &[bool], clear: &dyn Fn(usize) -> f64) -> PathGraph {
+        let mut pg = PathGraph::default();
+        let mut nb = Vec::new();
+        let mut vid: HashMap<usize, u32> = HashMap::new();
+        for c in 0..on.len() {
+            if on[c] {
+                neighbours(scr, on, c, &mut nb);
+                if nb.len() != 2 {
+                    vid.insert(c, pg.vertex.len() as u32);
+                    pg.vertex.push(c as u32);
+                }
+            }
+        }
+        pg.at = vec![Vec::new(); pg.vertex.len()];
+        let mut visited: HashSet<usize> = HashSet::new();
+        let letter = |a: usize, b: usize| {
+            let w = scr.width();
+            cuts.crossing((a % w, a / w), (b % w, b / w))
+        };
+        let push_word = |word: &mut Vec<i32>, x: Option<i32>| {
+            if let Some(x) = x {
+                if word.last() == Some(&-x) {
+                    word.pop();
+                } else {
+                    word.push(x);
+                }
+            }
+        };
+        // Walk every chain from each vertex; then the loops that have no vertex at all.
+        let mut starts: Vec<usize> = pg.vertex.iter().map(|&c| c as usize).collect();
+        let mut k = 0;
+        loop {
+            if k == starts.len() {
+                let orphan = (0..on.len()).find(|&c| on[c] && !vid.contains_key(&c) && !visited.contains(&c));
+                match orphan {
+                    Some(c) => {
+                        vid.insert(c, pg.vertex.len() as u32);
+                        pg.vertex.push(c as u32);
+                        pg.at.push(Vec::new());
+                        starts.push(c);
+                    }
+                    None => break,
+                }
+            }
+            let v = starts[k];
+            k += 1;
+            neighbours(scr, on, v, &mut nb);
+            let first: Vec<usize> = nb.clone();
+            for n in first {
+                if let Some(&u) = vid.get(&n) {
+                    // Two adjacent vertices: a chain of no cells, registered once.
+                    if (v as u32) < n as u32 {
+                        let (a, b) = (vid[&v], u);
+                        let mut word = Vec::new();
+                        push_word(&mut word, letter(v, n));
+                        pg.add(Chain { a, b, cells: vec![], len: crossing_len(scr, v, n), clear: clear(v).min(clear(n)), word });
+                    }
+                    continue;
+                }
+                if visited.contains(&n) {
+                    continue;
+                }
+                let (mut prev, mut cur) = (v, n);
+                let mut cells = Vec::new();
+                let mut len = crossing_len(scr, v, n);
+                let mut cl = clear(v).min(clear(n));
+                let mut word = Vec::new();
+                push_word(&mut word, letter(v, n));
+                let end = loop {
+                    visited.insert(cur);
+                    cells.push(cur as u32);
+                    cl = cl.min(clear(cur));
+                    neighbours(scr, on, cur, &mut nb);
+                    let next = nb.iter().copied().find(|&m| m != prev && (vid.contains_key(&m) || !visited.contains(&m)));
+                    let Some(next) = next else { break None };
+                    len += crossing_len(scr, cur, next);
+                    push_word(&mut word, letter(cur, next));
+                    if vid.contains_key(&next) {
+                        cl = cl.min(clear(next));
+                        break Some(next);
+                    }
+                    (prev, cur) = (cur, next);
+                };
+                match end {
+                    Some(e) => {
+                        let (a, b) = (vid[&v], vid[&e]);
+                        pg.add(Chain { a, b, cells, len, clear: cl, word });
+                    }
+                    None => {
+                        // A dead end through a cell the thinning left with two neighbours:
+                        // make its last cell a vertex.
+                        let last = cells.pop().unwrap() as usize;
+                        let u = pg.vertex.len() as u32;
+                        vid.insert(last, u);
+                        pg.vertex.push(last as u32);
+                        pg.at.push(Vec::new());
+                        let w2 = word.clone();
+                        pg.add(Chain { a: vid[&v], b: u, cells, len, clear: cl, word: w2 });
+                    }
+                }
+            }
+        }
+        for (v, &c) in pg.vertex.iter().enumerate() {
+            pg.place.insert(c, Place::Vertex(v as u32));
+        }
+        pg.spur = pg.chains.iter().map(|ch| ch.a != ch.b && (pg.at[ch.a as usize].len() == 1 || pg.at[ch.b as usize].len() == 1)).collect();
+        for (k, ch) in pg.chains.iter().enumerate() {
+            for (m, &c) in ch.cells.iter().enumerate() {
+                pg.place.entry(c).or_insert(Place::Chain(k as u32, m as u32));
+            }
+        }
+        pg
+    }
+
+    fn add(&mut self, ch: Chain) {
+        let k = self.chains.len() as u32;
+        self.at[ch.a as usize].push((k, true));
+        self.at[ch.b as usize].push((k, false));
+        self.chains.push(ch);
+    }
+
+    /// The `k` best routes of distinct homotopy words from skeletal cell `s` to skeletal
+    /// cell `t`, as cell sequences, over chains whose clearance is at least `r`. `simple`
+    /// routes only (no vertex twice); `cap` labels per vertex.
+    pub(crate) fn search(&self, scr: &Screen, cuts: &Cuts, s: usize, t: usize, k: usize, r: f64, clear: &dyn Fn(usize) -> f64, cap: usize) -> Vec<Vec<usize>> {
+        let w = scr.width();
+        // Virtual edges: (from, to, cells between, len, clear, word). Vertices: the graph's,
+        // then S = n, T = n + 1.
+        let n = self.vertex.len() as u32;
+        let (vs, vt) = (n, n + 1);
+        type Virt = (u32, u32, Vec<u32>, f64, f64, Vec<i32>);
+        let mut virt: Vec<Virt> = Vec::new();
+        let word_of = |cells: &[u32]| {
+            let mut word = Vec::new();
+            for p in cells.windows(2) {
+                let (a, b) = (p[0] as usize, p[1] as usize);
+                if let Some(x) = cuts.crossing((a % w, a / w), (b % w, b / w)) {
+                    if word.last() == Some(&-x) {
+                        word.pop();
+                    } else {
+                        word.push(x);
+                    }
+                }
+            }
+            word
+        };
+        let seg = |cells: &[u32]| -> (f64, f64) {
+            let mut len = 0.0;
+            let mut cl = f64::INFINITY;
+            for c in cells {
+                cl = cl.min(clear(*c as usize));
+            }
+            for p in cells.windows(2) {
+                len += crossing_len(scr, p[0] as usize, p[1] as usize);
+            }
+            (len, cl)
+        };
+        let attach = |cell: usize, me: u32, outward: bool, virt: &mut Vec<Virt>| -> Option<u32> {
+            match self.place.get(&(cell as u32))? {
+                Place::Vertex(v) => Some(*v),
+                Place::Chain(c, m) => {
+                    let ch = &self.chains[*c as usize];
+                    let m = *m as usize;
+                    let va = self.vertex[ch.a as usize];
+                    let vb = self.vertex[ch.b as usize];
+                    let mut to_a: Vec<u32> = ch.cells[..=m].iter().rev().copied().collect();
+                    to_a.push(va);
+                    let mut to_b: Vec<u32> = ch.cells[m..].to_vec();
+                    to_b.push(vb);
+                    for (path, end) in [(to_a, ch.a), (to_b, ch.b)] {
+                        let (len, cl) = seg(&path);
+                        let word = word_of(&path);
+                        let inner = path[1..path.len() - 1].to_vec();
+                        if outward {
+                            virt.push((me, end, inner, len, cl, word));
+                        } else {
+                            let mut rev = inner.clone();
+                            rev.reverse();
+                            let rw: Vec<i32> = word.iter().rev().map(|x| -x).collect();
+                            virt.push((end, me, rev, len, cl, rw));
+                        }
+                    }
+                    Some(me)
+                }
+            }
+        };
+        let Some(sv) = attach(s, vs, true, &mut virt) else { return vec![] };
+        let Some(tv) = attach(t, vt, false, &mut virt) else { return vec![] };
+        // Both ends on one chain: the direct way along it too.
+        if let (Some(Place::Chain(c1, m1)), Some(Place::Chain(c2, m2))) = (self.place.get(&(s as u32)), self.place.get(&(t as u32))) {
+            if c1 == c2 {
+                let ch = &self.chains[*c1 as usize];
+                let (m1, m2) = (*m1 as usize, *m2 as usize);
+                let path: Vec<u32> = if m1 <= m2 { ch.cells[m1..=m2].to_vec() } else { ch.cells[m2..=m1].iter().rev().copied().collect() };
+                let (len, cl) = seg(&path);
+                let word = word_of(&path);
+                let inner = if path.len() >= 2 { path[1..path.len() - 1].to_vec() } else { vec![] };
+                virt.push((vs, vt, inner, len, cl, word));
+            }
+        }
+        let cell_of = |v: u32| -> usize {
+            if v == vs {
+                s
+            } else if v == vt {
+                t
+            } else {
+                self.vertex[v as usize] as usize
+            }
+        };
+        let (tx, ty) = ((t % w) as f64, (t / w) as f64);
+        let h = |v: u32| {
+            let c = cell_of(v);
+            ((c % w) as f64 - tx).hypot((c / w) as f64 - ty)
+        };
+        let mut virt_at: HashMap<u32, Vec<usize>> = HashMap::new();
+        for (e, vv) in virt.iter().enumerate() {
+            virt_at.entry(vv.0).or_default().push(e);
+        }
+        // Labels: (vertex, word, g, previous label, edge used: chain*2+dir or virtual).
+        #[derive(Clone, Copy)]
+        enum Via {
+            Start,
+            Chain(u32, bool),
+            Virt(usize),
+        }
+        let mut words = Words::new();
+        let mut labels: Vec<(u32, u32, f64, u32, Via)> = vec![(sv, Words::EMPTY, 0.0, u32::MAX, Via::Start)];
+        let mut count: HashMap<u32, usize> = HashMap::new();
+        let mut settled: HashSet<(u32, u32)> = HashSet::new();
+        let mut best: HashMap<(u32, u32), f64> = HashMap::new();
+        let mut heap = BinaryHeap::new();
+        heap.push(Reverse((h(sv).to_bits(), 0u32)));
+        let mut found = Vec::new();
+        let simple = |labels: &[(u32, u32, f64, u32, Via)], mut li: u32| {
+            let mut seen = HashSet::new();
+            while li != u32::MAX {
+                if !seen.insert(labels[li as usize].0) {
+                    return false;
+                }
+                li = labels[li as usize].3;
+            }
+            true
+        };
+        while let Some(Reverse((_, li))) = heap.pop() {
+            let (v, wd, g, _, _) = labels[li as usize];
+            if settled.contains(&(v, wd)) || count.get(&v).copied().unwrap_or(0) >= cap {
+                continue;
+            }
+            settled.insert((v, wd));
+            *count.entry(v).or_insert(0) += 1;
+            if v == tv {
+                if simple(&labels, li) {
+                    found.push(li);
+                    if found.len() == k {
+                        break;
+                    }
+                }
+                continue;
+            }
+            let mut relax = |to: u32, len: f64, cl: f64, word: &[i32], via: Via, labels: &mut Vec<(u32, u32, f64, u32, Via)>, heap: &mut BinaryHeap<Reverse<(u64, u32)>>| {
+                if cl < r {
+                    return;
+                }
+                let mut nw = wd;
+                for &x in word {
+                    nw = words.push(nw, x);
+                }
+                let key = (to, nw);
+                if settled.contains(&key) || count.get(&to).copied().unwrap_or(0) >= cap {
+                    return;
+                }
+                let ng = g + len;
+                if best.get(&key).is_some_and(|&b| b <= ng) {
+                    return;
+                }
+                best.insert(key, ng);
+                labels.push((to, nw, ng, li, via));
+                heap.push(Reverse(((ng + h(to)).to_bits(), (labels.len() - 1) as u32)));
+            };
+            if v < n {
+                for &(c, fwd) in &self.at[v as usize] {
+                    let ch = &self.chains[c as usize];
+                    if self.spur[c as usize] && ![ch.a, ch.b].iter().any(|&e| e == sv || e == tv) {
+                        continue;
+                    }
+                    let to = if fwd { ch.b } else { ch.a };
+                    let word: Vec<i32> = if fwd { ch.word.clone() } else { ch.word.iter().rev().map(|x| -x).collect() };
+                    relax(to, ch.len, ch.clear, &word, Via::Chain(c, fwd), &mut labels, &mut heap);
+                }
+            }
+            if let Some(es) = virt_at.get(&v) {
+                for &e in es {
+                    let vv = &virt[e];
+                    relax(vv.1, vv.3, vv.4, &vv.5.clone(), Via::Virt(e), &mut labels, &mut heap);
+                }
+            }
+        }
+        found
+            .into_iter()
+            .map(|mut li| {
+                let mut rev: Vec<Vec<usize>> = Vec::new();
+                while li != u32::MAX {
+                    let (v, _, _, prev, via) = labels[li as usize];
+                    let mut piece = vec![cell_of(v)];
+                    match via {
+                        Via::Start => {}
+                        Via::Chain(c, fwd) => {
+                            let ch = &self.chains[c as usize];
+                            if fwd {
+                                piece.extend(ch.cells.iter().rev().map(|&x| x as usize));
+                            } else {
+                                piece.extend(ch.cells.iter().map(|&x| x as usize));
+                            }
+                        }
+                        Via::Virt(e) => piece.extend(virt[e].2.iter().rev().map(|&x| x as usize)),
+                    }
+                    rev.push(piece);
+                    li = prev;
+                }
+                let mut cells: Vec<usize> = rev.into_iter().flatten().collect();
+                cells.reverse();
+                cells
+            })
+            .collect()
+    }
+}

@@ -116,7 +116,7 @@ def test_bad_input_gets_a_one_line_error_naming_the_fault(line: str, fault: str)
     assert "\n" not in str(e.value)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300, deadline=None, derandomize=True, database=None)
 @given(st.text(alphabet="()SLIDEPUSHTOWRNE0123456789.-/ ;*", max_size=30))
 def test_parse_never_fails_other_than_with_a_command_error(line: str) -> None:
     try:

@@ -101,7 +101,7 @@ rects = st.lists(
 )
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
+@settings(max_examples=150, deadline=None, derandomize=True, database=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(
     st.integers(4, 60),
     st.integers(4, 60),
@@ -125,6 +125,20 @@ def test_random_worlds_match_the_direct_count(w: int, h: int, rs: list, ux: floa
     assert t.retina().levels.tolist() == oracle(t, ui, uj).tolist()
     for i, j in probes:
         assert t.retina_at(i, j).levels.tolist() == oracle(t, i, j).tolist()
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_catalogue_worlds_match_the_direct_count(seed: int) -> None:
+    # Random worlds of the shared catalogue (rotated L, stick, U, sliver, stars), probed at
+    # every square of the TABLE and a margin around it.
+    from conftest import random_world
+
+    rng = np.random.default_rng(seed)
+    t = utak.Tabletop(utak.World.from_dict(random_world(rng, int(rng.integers(12, 40)), int(rng.integers(12, 40)), 12)))
+    w, h = t.size
+    for j in range(-3, h + 3):
+        for i in range(-3, w + 3):
+            assert t.retina_at(i, j).levels.tolist() == oracle(t, i, j).tolist(), (seed, i, j)
 
 
 def test_impressions_follow_a_session_of_actions() -> None:

@@ -5,6 +5,7 @@
 //! `UTAK_SENSES_CASES` raises the number of random worlds (default 600, each probed at 8
 //! squares plus Utak's own).
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 use std::collections::HashMap;
 use utak_tabletop::actions::NEIGHBOURS;
 use utak_tabletop::geom::P2;
@@ -228,12 +229,17 @@ fn random_world(seed: u64) -> Tabletop {
     }
 }
 
+fn seed() -> RngSeed {
+    std::env::var("PROPTEST_RNG_SEED").ok().and_then(|v| v.parse().ok()).map_or(RngSeed::Fixed(1979), RngSeed::Fixed)
+}
+
 fn cases() -> u32 {
     std::env::var("UTAK_SENSES_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(600)
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases()))]
+    // A fixed seed: the same cases every run (PROPTEST_RNG_SEED overrides it).
+    #![proptest_config(ProptestConfig { cases: cases(), rng_seed: seed(), ..ProptestConfig::default() })]
 
     #[test]
     fn every_graylevel_equals_a_direct_count(seed in any::<u64>(), probes in prop::collection::vec((-20i64..80, -20i64..80), 8)) {

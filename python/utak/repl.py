@@ -327,7 +327,7 @@ def format_table(t: Tabletop) -> str:
     return "\n".join(" ".join(row) for row in t.render_ascii().splitlines())
 
 
-def format_response(cmd: Command, r: _core.ActionResult, t: Tabletop) -> str:
+def format_response(cmd: Command, r: _core.ActionResult) -> str:
     """The response line: ``> OK``, ``> HIT!`` or ``> NIL`` and the achieved amounts.
 
     Parameters
@@ -336,8 +336,6 @@ def format_response(cmd: Command, r: _core.ActionResult, t: Tabletop) -> str:
         The action command.
     r : ActionResult
         What the action did.
-    t : Tabletop
-        The state after it.
 
     Returns
     -------
@@ -352,7 +350,7 @@ def format_response(cmd: Command, r: _core.ActionResult, t: Tabletop) -> str:
     Examples
     --------
     >>> t = Tabletop(7)
-    >>> format_response(parse("(SLIDE 1 N)"), t.slide(1.0, "N"), t)
+    >>> format_response(parse("(SLIDE 1 N)"), t.slide(1.0, "N"))
     '> OK (1.0 0.0)'
     """
     if r.response == "NIL":
@@ -374,7 +372,9 @@ class Session:
     Parameters
     ----------
     world : World, int or str
-        The starting world (predefined number or path).
+        The starting world: a predefined number or a path (written in the transcript
+        header, so the transcript replays); a World object is named there by its name only,
+        and such a transcript replays only through :func:`transcript` with the same object.
     mode, epsilon
         Passed to :class:`utak.Tabletop`.
 
@@ -448,7 +448,7 @@ class Session:
             task = f"\n; task (read by the user, not Utak!): {w.task}" if w.task else ""
             return f"; world {cmd.args[0]}: {w.name}{task}\n" + self.state_with("> OK")
         r = self.act(cmd)
-        return self.state_with(format_response(cmd, r, t))
+        return self.state_with(format_response(cmd, r))
 
     def act(self, cmd: Command) -> _core.ActionResult:
         """Apply an action command to the tabletop and return the action's result."""

@@ -197,3 +197,35 @@ def test_even_corridor_skel2_nothing_skel3_ridge() -> None:
     s3 = utak.skeleton(img, algorithm="skel3")
     mid = s3.ridge_points[(s3.ridge_points[:, 0] >= 4) & (s3.ridge_points[:, 0] <= 35)]
     assert len(mid) >= 32 and np.all(mid[:, 1] == 1.5)
+
+
+@pytest.mark.parametrize(
+    "img",
+    [
+        np.zeros((1, 1), int),
+        np.ones((1, 1), int),
+        np.ones((5, 7), int),
+        np.zeros((1, 30), int),
+        np.zeros((30, 1), int),
+        np.full((3, 3), 2**31 - 1),
+        np.array([[True]]),
+        np.zeros((2, 2), np.uint8),
+    ],
+)
+def test_degenerate_images_work_everywhere(img: np.ndarray) -> None:
+    for conn in (8, 16, "euclidean"):
+        for alg in ("skel1", "skel2", "skel3"):
+            if alg == "skel1" and conn == "euclidean":
+                continue
+            sk = utak.skeleton(img, connectivity=conn, algorithm=alg)
+            g = sk.graph.to_networkx()
+            free = int((np.asarray(img) == 0).sum()) if img.dtype != np.bool_ else int(img.sum())
+            assert (g.number_of_nodes() > 0) == (free > 0)
+            sk.pathgraph.to_networkx()
+            sk.pathgraph.branch_table()
+            sk.prune(2.0)
+
+
+def test_ragged_list_is_a_clear_error() -> None:
+    with pytest.raises(ValueError, match="image: cannot be read"):
+        utak.skeleton([[0, 1], [1]])

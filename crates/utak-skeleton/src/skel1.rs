@@ -75,25 +75,49 @@ impl Heights {
         // The float-only relaxation keeps its exactness argument for images whose sides add
         // up to less than 2^15 (see `relax8`).
         let fast = conn == Connectivity::C8 && g.w + g.h < (1 << 15);
-        for j in 0..g.h {
-            let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
-            for p in row..row + g.w {
-                if g.labels[p] == 0 {
-                    if fast {
-                        relax8(&mut exact, &mut value, p, &up);
-                    } else {
+        let pad = crate::grid::PAD;
+        let row = |j: usize| (j + pad) * g.pw + pad;
+        if fast {
+            // Two rows at once, the second two cells behind the first: the two dependency
+            // chains (each cell waits for its west or east neighbour) then overlap.
+            let mut j = 0;
+            while j < g.h {
+                let (r0, r1, two) = (row(j), row(j + 1), j + 1 < g.h);
+                for k in 0..g.w + 2 {
+                    if k < g.w && g.labels[r0 + k] == 0 {
+                        relax8(&mut exact, &mut value, r0 + k, &up);
+                    }
+                    if two && k >= 2 && g.labels[r1 + k - 2] == 0 {
+                        relax8(&mut exact, &mut value, r1 + k - 2, &up);
+                    }
+                }
+                j += 2;
+            }
+            let mut j = g.h as isize - 1;
+            while j >= 0 {
+                let (r0, two) = (row(j as usize), j >= 1);
+                let r1 = if two { row(j as usize - 1) } else { 0 };
+                for k in (0..g.w + 2).rev() {
+                    if k >= 2 && g.labels[r0 + k - 2] == 0 {
+                        relax8(&mut exact, &mut value, r0 + k - 2, &lo);
+                    }
+                    if two && k < g.w && g.labels[r1 + k] == 0 {
+                        relax8(&mut exact, &mut value, r1 + k, &lo);
+                    }
+                }
+                j -= 2;
+            }
+        } else {
+            for j in 0..g.h {
+                for p in row(j)..row(j) + g.w {
+                    if g.labels[p] == 0 {
                         relax(&mut exact, &mut value, p, &up);
                     }
                 }
             }
-        }
-        for j in (0..g.h).rev() {
-            let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
-            for p in (row..row + g.w).rev() {
-                if g.labels[p] == 0 {
-                    if fast {
-                        relax8(&mut exact, &mut value, p, &lo);
-                    } else {
+            for j in (0..g.h).rev() {
+                for p in (row(j)..row(j) + g.w).rev() {
+                    if g.labels[p] == 0 {
                         relax(&mut exact, &mut value, p, &lo);
                     }
                 }

@@ -15,7 +15,10 @@ _ALGORITHMS = ("skel1", "skel2", "skel3")
 
 
 def _labels(image: Any) -> npt.NDArray[np.int32]:
-    arr = np.asarray(image)
+    try:
+        arr = np.asarray(image)
+    except (ValueError, TypeError) as e:
+        raise ValueError(f"image: cannot be read as a 2-D array ({e})") from None
     if arr.ndim != 2:
         raise ValueError(f"image: expected a 2-D array, got {arr.ndim} dimension(s)")
     if arr.shape[0] == 0 or arr.shape[1] == 0:

@@ -13,6 +13,8 @@ from hypothesis import strategies as st
 import utak
 from utak import _core
 
+from conftest import DEEP
+
 COMPASS = ("N", "NE", "E", "SE", "S", "SW", "W", "NW")
 OFFSETS = np.array([(0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -1), (-1, 0), (-1, 1)])
 FIELDS = _core.retinal_fields()
@@ -101,7 +103,7 @@ rects = st.lists(
 )
 
 
-@settings(max_examples=150, deadline=None, derandomize=True, database=None, suppress_health_check=[HealthCheck.filter_too_much])
+@settings(max_examples=150 * DEEP, deadline=None, derandomize=True, database=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(
     st.integers(4, 60),
     st.integers(4, 60),

@@ -97,19 +97,19 @@ pub fn describe(sides: &[(String, String)], centres: &[P2], poly: &[P2], min_run
         cum.push(cum.last().unwrap() + (w[1] - w[0]).norm());
     }
     let total = *cum.last().unwrap();
-    // Runs of equal sides, short ones merged away.
-    let mut runs: Vec<(usize, usize)> = Vec::new();
+    // Runs of equal sides (start, end, representative cell), short ones merged away.
+    let mut runs: Vec<(usize, usize, usize)> = Vec::new();
     for m in 0..sides.len() {
         match runs.last_mut() {
-            Some(r) if sides[r.0] == sides[m] => r.1 = m + 1,
-            _ => runs.push((m, m + 1)),
+            Some(r) if sides[r.2] == sides[m] => r.1 = m + 1,
+            _ => runs.push((m, m + 1, m)),
         }
     }
-    let mut merged: Vec<(usize, usize)> = Vec::new();
+    let mut merged: Vec<(usize, usize, usize)> = Vec::new();
     for r in runs {
         let short = r.1 - r.0 < min_run;
         match merged.last_mut() {
-            Some(last) if short || sides[last.0] == sides[r.0] => last.1 = r.1,
+            Some(last) if short || sides[last.2] == sides[r.2] => last.1 = r.1,
             _ => merged.push(r),
         }
     }
@@ -141,7 +141,7 @@ pub fn describe(sides: &[(String, String)], centres: &[P2], poly: &[P2], min_run
         if to - from <= 1e-9 || merged.is_empty() {
             return;
         }
-        let (l, r) = &sides[merged[run_at(0.5 * (from + to))].0];
+        let (l, r) = &sides[merged[run_at(0.5 * (from + to))].2];
         if let Some(Step::Move { left, right, distance }) = steps.last_mut() {
             if left == l && right == r {
                 *distance += to - from;

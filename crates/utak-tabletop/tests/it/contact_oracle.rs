@@ -144,8 +144,7 @@ impl Region<'_> {
     fn overlaps(&self, moving: &[P2]) -> bool {
         match *self {
             Region::Inside(q) => interiors_overlap_generic(moving, q),
-            Region::Boxed(q) => clip_area(moving, q[0].x, q[0].y, q[2].x, q[2].y) > 1e-12,
-            Region::Convex(q) => clip_convex_area(moving, q) > 1e-12,
+            Region::Boxed(q) | Region::Convex(q) => overlaps_convex(moving, q),
             Region::Outside(v) => {
                 let (na, nb) = (moving.len(), v.len());
                 for i in 0..na {

@@ -102,9 +102,11 @@ pub(crate) fn clip_area(poly: &[P2], x0: f64, y0: f64, x1: f64, y1: f64) -> f64 
     }
 }
 
-/// Sutherland-Hodgman clip of `poly` against a convex ring (either orientation); returns the
-/// area left. Computed relative to the ring's first vertex, as [`clip_area`] is.
-pub(crate) fn clip_convex_area(poly: &[P2], convex: &[P2]) -> f64 {
+/// Whether `poly` overlaps the interior of the convex ring `convex` at all, robustly also
+/// in flush configurations: by area, or by how deep a vertex of the clipped remainder lies
+/// inside (a corner just cutting in leaves a tiny area but a clear depth; a polygon flush
+/// along a side leaves rounding slivers of no depth and no area).
+pub(crate) fn overlaps_convex(poly: &[P2], convex: &[P2]) -> bool {
     let o = convex[0];
     let mut win: Vec<P2> = convex.iter().map(|&p| p - o).collect();
     let n = win.len();
@@ -118,7 +120,7 @@ pub(crate) fn clip_convex_area(poly: &[P2], convex: &[P2]) -> f64 {
     let mut cur: Vec<P2> = poly.iter().map(|&p| p - o).collect();
     for k in 0..n {
         if cur.is_empty() {
-            return 0.0;
+            return false;
         }
         let (a, b) = (win[k], win[(k + 1) % n]);
         let f = |p: P2| (b - a).cross(p - a);
@@ -137,10 +139,20 @@ pub(crate) fn clip_convex_area(poly: &[P2], convex: &[P2]) -> f64 {
         cur = out;
     }
     if cur.len() < 3 {
-        0.0
-    } else {
-        area(&cur)
+        return false;
     }
+    if area(&cur) > 1e-12 {
+        return true;
+    }
+    let depth = |p: P2| {
+        (0..n)
+            .map(|k| {
+                let (a, b) = (win[k], win[(k + 1) % n]);
+                (b - a).cross(p - a) / (b - a).norm()
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    cur.iter().map(|&p| depth(p)).fold(0.0, f64::max) > 1e-12
 }
 
 /// Area below which a clipped remainder is rounding residue (coordinates are O(10..100), so

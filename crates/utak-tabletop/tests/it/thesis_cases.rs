@@ -398,3 +398,36 @@ fn exact_slide_along_a_nearby_edge_is_mirror_symmetric() {
         assert_eq!(n.slide(4.0, 0.0).unwrap().response, Response::Ok);
     }
 }
+
+/// An object pushed diagonally so that one of its corners runs exactly through a corner of
+/// an occupied square, passing it corner to corner, is not stopped: its closed polygon
+/// meets the square only at that corner, never the square's open interior. (Found by the
+/// grid-aligned oracle test: a U-shape pushed SW was halted there.)
+///
+/// ```text
+///   row 6   . . *        *: Utak at (6.5, 6.5), holding A
+///   row 5   . . A .      A: the box [5, 6] x [5, 6], pushed SW by 3
+///   row 4   . . . .      its SE corner runs along x - y = 1, through (5, 4)
+///   row 3   . . . K      K: fixed square (5, 3), its NW corner at (5, 4)
+///          3 4 5 6
+/// ```
+#[test]
+fn object_passing_a_square_corner_to_corner_is_not_stopped() {
+    for mode in [Mode::Digital, Mode::Thesis1979] {
+        let objs = vec![unit("A", 'A', true, 5.0, 5.0), unit("K", 'K', false, 5.0, 3.0)];
+        let mut t = build(room(12, 12), objs, 12, 12, P2::new(6.5, 6.5), Config { mode, ..Config::default() });
+        assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok);
+        let r = t.pushto(3.0, 5.0 * std::f64::consts::FRAC_PI_4).unwrap();
+        assert_eq!((r.response, r.achieved), (Response::Ok, 3.0), "{}: {r:?}", mode.name());
+        t.check_invariants().unwrap();
+    }
+    // Shifted a tenth east, the corner cuts into K: stopped after about 1 - 0.1 * sqrt 2.
+    let objs = vec![unit("A", 'A', true, 5.1, 5.0), unit("K", 'K', false, 5.0, 3.0)];
+    let mut t = build(room(12, 12), objs, 12, 12, P2::new(6.5, 6.5), Config::default());
+    assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok);
+    let r = t.pushto(3.0, 5.0 * std::f64::consts::FRAC_PI_4).unwrap();
+    assert_eq!(r.response, Response::Hit);
+    // The SE corner (6.1, 5) reaches K's top y = 4 after a move of 1 in y, at x = 5.1 > 5.
+    let want = std::f64::consts::SQRT_2 - 0.01;
+    assert!((r.achieved - want).abs() < 1e-8, "achieved {}", r.achieved);
+}

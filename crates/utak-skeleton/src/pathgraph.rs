@@ -72,9 +72,9 @@ impl PathGraph {
         let deg = |v: usize| start[v + 1] - start[v];
         let mut pv = vec![u32::MAX; n];
         let mut pg = PathGraph::default();
-        for v in 0..n {
+        for (v, slot) in pv.iter_mut().enumerate() {
             if deg(v) != 2 {
-                pv[v] = pg.vertices.len() as u32;
+                *slot = pg.vertices.len() as u32;
                 pg.vertices.push(v as u32);
             }
         }

@@ -283,7 +283,6 @@ impl HalfGrid {
     /// Thin the free points down to the skeleton, as the module documentation describes.
     pub fn thin(&mut self, g: &Grid, h: &Heights) {
         let table = simple_table();
-        let n = self.state.len();
         let (buckets, counts, mut anchors) = self.buckets(g, h);
         let nb = counts.iter().rposition(|&c| c > 0).map_or(0, |b| b + 1);
         let mut start = vec![0u32; nb + 1];
@@ -292,12 +291,10 @@ impl HalfGrid {
         }
         let mut fill = start.clone();
         let mut order = vec![0u32; start[nb] as usize];
-        for x in 0..n {
-            let s = self.state[x];
+        for (x, (&s, &b)) in self.state.iter().zip(&buckets).enumerate() {
             if s & IN != 0 && s & ANCHOR == 0 {
-                let b = buckets[x] as usize;
-                order[fill[b] as usize] = x as u32;
-                fill[b] += 1;
+                order[fill[b as usize] as usize] = x as u32;
+                fill[b as usize] += 1;
             }
         }
         drop(buckets);

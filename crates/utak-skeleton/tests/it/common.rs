@@ -217,9 +217,9 @@ pub fn dijkstra(g: &Grid, conn: Connectivity) -> Vec<Option<Exact>> {
     let n = g.labels.len();
     let mut dist: Vec<Option<Exact>> = vec![None; n];
     let mut heap = BinaryHeap::new();
-    for p in 0..n {
+    for (p, d) in dist.iter_mut().enumerate() {
         if g.labels[p] != 0 {
-            dist[p] = Some(Exact::ZERO);
+            *d = Some(Exact::ZERO);
             heap.push(Item(Exact::ZERO, p));
         }
     }

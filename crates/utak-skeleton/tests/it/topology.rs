@@ -91,5 +91,5 @@ fn pruning_removes_digitisation_steps_of_a_rotated_room() {
     let (_, pg) = utak_skeleton::prune::prune(&sk, 4.0);
     let after = ends(&pg);
     assert!(before > 8, "the staircase should grow branches ({before})");
-    assert!(after <= 6 && after >= 4, "{before} ends before, {after} after");
+    assert!((4..=6).contains(&after), "{before} ends before, {after} after");
 }

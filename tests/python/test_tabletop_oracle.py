@@ -394,3 +394,52 @@ def test_exact_slide_against_geos_disk_distance(seed: int) -> None:
             assert s_i <= float(ss[int(np.argmax(close))]) + 1e-9
         q = Point(p[0] + u[0] * (s_i + PAST), p[1] + u[1] * (s_i + PAST))
         assert obstacles.distance(q) <= 0.01 + 1e-9, (seed, p, theta, d, r)
+
+
+# --------------------------------------------------------------------------------------
+# the thesis's cases through the Python API (sketches in crates/utak-tabletop/tests/it/thesis_cases.rs)
+# --------------------------------------------------------------------------------------
+
+
+def _stick(mode: str, utak_x: float, post: tuple[float, float]) -> utak.Tabletop:
+    stick = obj("stick", "S", place(SHAPES["stick"], 0.0, (20.0, 6.0)))
+    block = obj("post", "P", place(SHAPES["unit_square"], 0.0, post), movable=False)
+    t = utak.Tabletop(world_dict((40, 40), [stick, block], (utak_x, 5.5)), mode=mode)
+    assert t.hold("N").response == "OK"
+    return t
+
+
+def test_figure_iii_11_thesis1979_jumps_the_post_digital_does_not() -> None:
+    # Stick [20, 21] x [6, 20] held at its south end from (20.8, 5.5); post at square (21, 20).
+    # The exact contact: the post's corner (0.2, 14.5) from Utak enters the stick's top edge
+    # when psi = 2 atan(0.2 / 14.5); achieved = psi - epsilon / |(-0.8, 14.5)|.
+    d = _stick("digital", 20.8, (21.0, 20.0))
+    r = d.turnd(15)
+    assert r.response == "HIT!"
+    assert r.achieved == pytest.approx(2 * math.atan(0.2 / 14.5) - 0.01 / math.hypot(0.8, 14.5), abs=1e-8)
+    t = _stick("thesis1979", 20.8, (21.0, 20.0))
+    r = t.turnd(15)
+    assert r.response == "OK" and r.achieved == pytest.approx(math.radians(15), abs=1e-12)
+    # After the jump the stick lies beyond the post: both on the TABLE, not overlapping.
+    t.check_invariants()
+    post = Polygon(t.objects["post"].polygon)
+    assert Polygon(t.objects["stick"].polygon).intersection(post).area == 0.0
+
+
+def test_figure_iii_12_canal_trap_and_figure_iii_13_remedy() -> None:
+    canal = [(10, 10), (17, 10), (17, 20), (14.5, 20), (14.5, 12), (13, 12), (13, 20), (10, 20)]
+    d = world_dict((30, 30), [obj("canal", "A", canal)], (13.5, 24.5))
+    t = utak.Tabletop(d)
+    t.slide(20, "S")
+    assert t.utak.square == (13, 12) and t.hold().response == "OK"
+    assert t.pushto(0.25, "E").response == "OK"
+    assert t.overlay == "A"
+    t.letgo()
+    for k in range(16):
+        s = t.copy()
+        s.slide(5, k * math.pi / 8)
+        assert s.utak.square == (13, 12), k
+    strict = utak.Tabletop(d, strict_grasp=True)
+    strict.slide(20, "S")
+    before = strict.fingerprint()
+    assert strict.hold().response == "NIL" and strict.fingerprint() == before

@@ -20,7 +20,7 @@ use crate::describe::{self, Step};
 use crate::distance::FeatureMap;
 use crate::homotopy::Cuts;
 use crate::passage::Passage;
-use crate::pathgraph::PathGraph;
+use crate::pathgraph::{Extra, PathGraph};
 use crate::rope;
 use crate::screen::{Screen, VERGE};
 use crate::skeletal::{FeatureSkeleton, Skeletal};
@@ -130,6 +130,8 @@ pub struct Planner {
     pub pathgraph: PathGraph,
     /// Passages found by re-projection where objects touch ([`crate::passage`]).
     pub passages: Vec<Passage>,
+    extras: Vec<Extra>,
+    climbs: Vec<Option<(Vec<usize>, Vec<usize>)>>,
 }
 
 impl Planner {
@@ -176,7 +178,69 @@ impl Planner {
         let cs = screen.window.cell_size();
         let pathgraph = PathGraph::build(&screen, &cuts, &on, &|c| features.cell_clearance(c) * cs);
         lap("pathgraph");
-        Planner { screen, features, skel, cuts, on, pathgraph, passages: Vec::new() }
+        Planner { screen, features, skel, cuts, on, pathgraph, passages: Vec::new(), extras: Vec::new(), climbs: Vec::new() }
+    }
+    /// Re-project every place where two objects touch on the screen `factor` times finer
+    /// (IV.4.5) and let routes use the passages found there, their fine paths spliced in.
+    ///
+    /// ```
+    /// use utak_shape::{screen::{Screen, Window}, pathfind::{Planner, Query}, P2};
+    /// // Two blocks 0.4 apart: on the unit screen they share a column of cells.
+    /// let a = vec![P2::new(2.0, 0.0), P2::new(5.3, 0.0), P2::new(5.3, 10.0), P2::new(2.0, 10.0)];
+    /// let b = vec![P2::new(5.7, 0.0), P2::new(9.0, 0.0), P2::new(9.0, 10.0), P2::new(5.7, 10.0)];
+    /// let scr = Screen::from_polygons(&[("a".into(), a), ("b".into(), b)], Window::bounds(0.0, -6.0, 11.0, 16.0, 1.0)).unwrap();
+    /// let q = Query::new(P2::new(5.5, -4.0), P2::new(5.5, 14.0)).k(3);
+    /// let coarse = Planner::new(scr.clone()).find(&q).unwrap();
+    /// let fine = Planner::new(scr).with_passages(9).find(&q).unwrap();
+    /// assert!(coarse[0].length > 20.0);                 // round the blocks
+    /// assert!((fine[0].length - 18.0).abs() < 1e-9);    // straight through the gap
+    /// ```
+    pub fn with_passages(mut self, factor: usize) -> Planner {
+        self.passages = crate::passage::passages(&self.screen, factor);
+        let cs = self.screen.window.cell_size();
+        let mut extras = Vec::new();
+        let mut climbs = vec![None; self.passages.len()];
+        for (index, p) in self.passages.iter().enumerate() {
+            let w = self.screen.width();
+            let (Some(ca), Some(cb)) = (self.climb(self.screen.index(p.from.0, p.from.1), 0.0), self.climb(self.screen.index(p.to.0, p.to.1), 0.0)) else {
+                continue;
+            };
+            let mut len = p.length / cs;
+            let mut clear = p.clearance;
+            for chain in [&ca, &cb] {
+                for s in chain.windows(2) {
+                    len += if s[0] % w != s[1] % w && s[0] / w != s[1] / w { std::f64::consts::SQRT_2 } else { 1.0 };
+                }
+                for &c in chain.iter() {
+                    clear = clear.min(self.features.cell_clearance(c) * cs);
+                }
+            }
+            let mut word = Vec::new();
+            let mut push = |x: i32| {
+                if word.last() == Some(&-x) {
+                    word.pop();
+                } else {
+                    word.push(x);
+                }
+            };
+            let xy = |c: usize| (c % w, c / w);
+            for s in ca.windows(2).rev() {
+                if let Some(x) = self.cuts.crossing(xy(s[1]), xy(s[0])) {
+                    push(x);
+                }
+            }
+            push(self.cuts.holes.len() as i32 + 1 + index as i32);
+            for s in cb.windows(2) {
+                if let Some(x) = self.cuts.crossing(xy(s[0]), xy(s[1])) {
+                    push(x);
+                }
+            }
+            extras.push(Extra { a: *ca.last().unwrap(), b: *cb.last().unwrap(), len, clear, word, index });
+            climbs[index] = Some((ca, cb));
+        }
+        self.extras = extras;
+        self.climbs = climbs;
+        self
     }
     /// The skeleton used.
     pub fn skeleton(&self) -> &dyn Skeletal {
@@ -222,7 +286,7 @@ impl Planner {
         let (sn, gn) = (*sc.last().unwrap(), *gc.last().unwrap());
         let cs = self.screen.window.cell_size();
         let clear = |c: usize| self.features.cell_clearance(c) * cs;
-        let paths = self.pathgraph.search(&self.screen, &self.cuts, sn, gn, q.k, r, &clear, 2 * q.k + 2);
+        let paths = self.pathgraph.search(&self.screen, &self.cuts, sn, gn, q.k, r, &clear, 2 * q.k + 2, &self.extras);
         let mut routes = Vec::new();
         for mid in paths {
             let mut cells: Vec<usize> = sc.clone();
@@ -332,9 +396,24 @@ impl Planner {
     fn route(&self, cells: Vec<usize>, q: &Query) -> Result<Route> {
         let scr = &self.screen;
         let w = scr.width();
-        let xy: Vec<(i64, i64)> = cells.iter().map(|&c| ((c % w) as i64, (c / w) as i64)).collect();
-        let lay = |xy: &[(i64, i64)]| {
-            let mut pts = vec![q.start];
+        // Runs of screen cells, split where a passage's fine path is spliced in.
+        let mut runs: Vec<Vec<(i64, i64)>> = vec![vec![]];
+        let mut splices: Vec<(usize, bool)> = Vec::new();
+        let at = |c: usize| ((c % w) as i64, (c / w) as i64);
+        for &c in &cells {
+            match crate::pathgraph::marker(c) {
+                Some((p, fwd)) => {
+                    // Down the climb to the passage, the fine path, up the climb beyond it.
+                    let (ca, cb) = self.climbs[p].as_ref().expect("passage edges have climbs");
+                    let (down, up) = if fwd { (ca, cb) } else { (cb, ca) };
+                    runs.last_mut().unwrap().extend(down.iter().rev().skip(1).map(|&c| at(c)));
+                    splices.push((p, fwd));
+                    runs.push(up[..up.len() - 1].iter().map(|&c| at(c)).collect());
+                }
+                None => runs.last_mut().unwrap().push(at(c)),
+            }
+        }
+        let corners = |xy: &[(i64, i64)], pts: &mut Vec<P2>| {
             for (k, &(i, j)) in xy.iter().enumerate() {
                 // Keep only the corners of the cell chain.
                 if k > 0 && k + 1 < xy.len() {
@@ -345,24 +424,48 @@ impl Planner {
                 }
                 pts.push(scr.centre(i, j));
             }
+        };
+        let lay = |runs: &[Vec<(i64, i64)>]| {
+            let mut pts = vec![q.start];
+            for (k, run) in runs.iter().enumerate() {
+                corners(run, &mut pts);
+                if let Some(&(p, fwd)) = splices.get(k) {
+                    let fine = &self.passages[p].points;
+                    if fwd {
+                        pts.extend(fine.iter().copied());
+                    } else {
+                        pts.extend(fine.iter().rev().copied());
+                    }
+                }
+            }
             pts.push(q.goal);
             pts
         };
-        let laid = lay(&xy);
+        let laid = lay(&runs);
         let cell_ok = |i: i64, j: i64| scr.free_at(i, j) && self.fits(scr.index(i as usize, j as usize), q.radius);
         let points = match (q.tighten, q.radius > 0.0) {
             (Tighten::None, _) => laid.clone(),
             (Tighten::Exact, false) => rope::tighten_exact(&laid, &scr.cartesian),
-            _ => lay(&rope::relax_thesis(&xy, &cell_ok)),
+            _ => lay(&runs.iter().map(|r| rope::relax_thesis(r, &cell_ok)).collect::<Vec<_>>()),
         };
         let mut clearance = f64::INFINITY;
         for seg in points.windows(2) {
             clearance = clearance.min(scr.cartesian.segment_distance(seg[0], seg[1]));
         }
-        let width = cells.iter().map(|&c| self.skel.quench(c)).fold(f64::INFINITY, f64::min) * scr.window.cell_size();
+        let xy: Vec<(i64, i64)> = runs.concat();
+        let width = xy.iter().map(|&(i, j)| self.skel.quench(scr.index(i as usize, j as usize))).fold(f64::INFINITY, f64::min) * scr.window.cell_size();
         let mut word = Vec::new();
-        for p in xy.windows(2) {
-            if let Some(x) = self.cuts.crossing((p[0].0 as usize, p[0].1 as usize), (p[1].0 as usize, p[1].1 as usize)) {
+        let holes = self.cuts.holes.len() as i32;
+        for (k, run) in runs.iter().enumerate() {
+            let mut letters: Vec<i32> = run
+                .windows(2)
+                .filter_map(|p| self.cuts.crossing((p[0].0 as usize, p[0].1 as usize), (p[1].0 as usize, p[1].1 as usize)))
+                .collect();
+            if let Some(&(p, fwd)) = splices.get(k) {
+                let x = holes + 1 + p as i32;
+                letters.push(if fwd { x } else { -x });
+            }
+            for x in letters {
                 if word.last() == Some(&-x) {
                     word.pop();
                 } else {

@@ -32,6 +32,41 @@ pub struct Chain {
     pub word: Vec<i32>,
 }
 
+/// An extra edge between two skeletal cells (a passage found by re-projection), with the
+/// cells climbed to reach it spliced in at a marker.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Extra {
+    /// Skeletal cell at one end.
+    pub a: usize,
+    /// Skeletal cell at the other.
+    pub b: usize,
+    /// Length in cells.
+    pub len: f64,
+    /// Least clearance along it (world units).
+    pub clear: f64,
+    /// Homotopy letters from `a` to `b`.
+    pub word: Vec<i32>,
+    /// Which passage it is.
+    pub index: usize,
+}
+
+impl Extra {
+    fn marker(&self, forward: bool) -> u32 {
+        u32::MAX - (2 * self.index as u32 + (!forward) as u32)
+    }
+}
+
+/// Whether a route cell is a passage marker (`u32::MAX - (2 * passage + backwards)`, far past
+/// any screen's cells), and which passage and way.
+pub fn marker(c: usize) -> Option<(usize, bool)> {
+    if c >= (u32::MAX - (1 << 20)) as usize && c <= u32::MAX as usize {
+        let m = u32::MAX as usize - c;
+        Some((m / 2, m % 2 == 0))
+    } else {
+        None
+    }
+}
+
 /// The pathgraph of a screen.
 #[derive(Clone, Debug, Default)]
 pub struct PathGraph {
@@ -264,7 +299,8 @@ impl PathGraph {
     /// The `k` best routes of distinct homotopy words from skeletal cell `s` to skeletal
     /// cell `t`, as cell sequences, over chains whose clearance is at least `r`. `simple`
     /// routes only (no vertex twice); `cap` labels per vertex.
-    pub(crate) fn search(&self, scr: &Screen, cuts: &Cuts, s: usize, t: usize, k: usize, r: f64, clear: &dyn Fn(usize) -> f64, cap: usize) -> Vec<Vec<usize>> {
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn search(&self, scr: &Screen, cuts: &Cuts, s: usize, t: usize, k: usize, r: f64, clear: &dyn Fn(usize) -> f64, cap: usize, extra: &[Extra]) -> Vec<Vec<usize>> {
         let w = scr.width();
         // Virtual edges: (from, to, cells between, len, clear, word). Vertices: the graph's,
         // then S = n, T = n + 1.
@@ -328,6 +364,29 @@ impl PathGraph {
         };
         let Some(sv) = attach(s, vs, true, &mut virt) else { return vec![] };
         let Some(tv) = attach(t, vt, false, &mut virt) else { return vec![] };
+        // Extra edges (passages): each end is a virtual vertex joined both ways to its chain.
+        let mut extra_cell: HashMap<u32, usize> = HashMap::new();
+        for (e, x) in extra.iter().enumerate() {
+            let (pa, pb) = (n + 2 + 2 * e as u32, n + 3 + 2 * e as u32);
+            let mut ends = [pa, pb];
+            for (m, &cell) in [x.a, x.b].iter().enumerate() {
+                let me = ends[m];
+                match attach(cell, me, true, &mut virt) {
+                    Some(v) if v != me => ends[m] = v,
+                    Some(_) => {
+                        attach(cell, me, false, &mut virt);
+                        extra_cell.insert(me, cell);
+                    }
+                    None => {}
+                }
+            }
+            if x.clear < r {
+                continue;
+            }
+            let back: Vec<i32> = x.word.iter().rev().map(|l| -l).collect();
+            virt.push((ends[0], ends[1], vec![x.marker(true)], x.len, x.clear, x.word.clone()));
+            virt.push((ends[1], ends[0], vec![x.marker(false)], x.len, x.clear, back));
+        }
         // Both ends on one chain: the direct way along it too.
         if let (Some(Place::Chain(c1, m1)), Some(Place::Chain(c2, m2))) = (self.place.get(&(s as u32)), self.place.get(&(t as u32))) {
             if c1 == c2 {
@@ -345,6 +404,8 @@ impl PathGraph {
                 s
             } else if v == vt {
                 t
+            } else if v >= n + 2 {
+                extra_cell[&v]
             } else {
                 self.vertex[v as usize] as usize
             }

@@ -116,6 +116,7 @@ pub struct Screen {
     pub names: Vec<String>,
     /// The Cartesian obstacles in world coordinates (objects, verge, window edge).
     pub cartesian: Obstacles,
+    source: (Option<Vec<P2>>, Vec<(String, Vec<P2>)>),
 }
 
 /// The id of the verge (and of everything outside the window).
@@ -154,7 +155,8 @@ impl Screen {
             }
         }
         let (w, h) = (window.cols, window.rows);
-        let mut scr = Screen { window, cells: vec![0; w * h], sets: vec![vec![]], names, cartesian: Obstacles::default() };
+        let source = (verge.map(|v| v.to_vec()), objects.to_vec());
+        let mut scr = Screen { window, cells: vec![0; w * h], sets: vec![vec![]], names, cartesian: Obstacles::default(), source };
         let mut cache: HashMap<(u32, u32), u32> = HashMap::new();
         let mut mark = |scr: &mut Screen, ring_sets: &[&[P2]], id: u32| {
             let (cells, sets) = (&mut scr.cells, &mut scr.sets);
@@ -190,6 +192,11 @@ impl Screen {
         Ok(scr)
     }
 
+    /// The same world projected through another window (the focus method of IV.4.5: a
+    /// small window over a passage at a finer resolution).
+    pub fn reproject(&self, window: Window) -> Result<Screen> {
+        Screen::build(self.source.0.as_deref(), &self.source.1, window)
+    }
     /// Columns.
     pub fn width(&self) -> usize {
         self.window.cols

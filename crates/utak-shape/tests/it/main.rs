@@ -2,6 +2,7 @@
 mod astar;
 mod common;
 mod homotopy;
+mod passage;
 mod others;
 mod pathfind;
 mod rope;

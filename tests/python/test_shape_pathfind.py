@@ -158,3 +158,20 @@ def _screen11() -> Screen:
     if "s" not in _CACHE:
         _CACHE["s"] = Screen.from_polygons(clutter(11), BOUNDS, resolution=2.0)
     return _CACHE["s"]
+
+
+def test_reprojection_opens_a_gap_narrower_than_a_cell() -> None:
+    # Two blocks 0.4 apart touch on the unit screen; 9 times finer the gap is free.
+    polys = {"a": [(2, 0), (5.3, 0), (5.3, 10), (2, 10)], "b": [(5.7, 0), (9, 0), (9, 10), (5.7, 10)]}
+    bounds = (0.0, -6.0, 11.0, 16.0)
+    material = obstacles(polys, bounds)
+    coarse = Screen.from_polygons(polys, bounds)
+    fine = Screen.from_polygons(polys, bounds, refine=9)
+    s, g = (5.5, -4.0), (5.5, 14.0)
+    assert find_path(coarse, s, g, k=3)[0].length > 20
+    routes = find_path(fine, s, g, k=3)
+    assert abs(routes[0].length - 18.0) < 1e-9
+    assert not crosses(routes[0].laid, material) and not crosses(routes[0].points, material)
+    (names, pts, length, clearance), = fine.passages()
+    assert names == ["a", "b"] and 0 < clearance < 0.2
+    assert shapely.LineString(pts).distance(material) > 0

@@ -36,6 +36,7 @@ pub struct PyScreen {
     screen: Arc<Screen>,
     planner: OnceLock<Result<Planner, String>>,
     thesis: bool,
+    refine: usize,
 }
 
 impl PyScreen {
@@ -45,11 +46,8 @@ impl PyScreen {
             // while this one waits to take it back.
             let _ = py;
             let scr = self.screen.clone();
-            if self.thesis {
-                Planner::thesis(scr).map_err(|e| e.to_string())
-            } else {
-                Ok(Planner::new(scr))
-            }
+            let p = if self.thesis { Planner::thesis(scr).map_err(|e| e.to_string()) } else { Ok(Planner::new(scr)) };
+            p.map(|p| if self.refine > 0 { p.with_passages(self.refine) } else { p })
         });
         p.as_ref().map_err(|e| PyValueError::new_err(e.clone()))
     }
@@ -128,7 +126,7 @@ impl PyRoute {
 impl PyScreen {
     /// Project named polygons (and optionally a verge) through a window.
     #[new]
-    #[pyo3(signature = (names, polygons, origin, width, height, rotation, resolution, verge=None, skeleton="feature"))]
+    #[pyo3(signature = (names, polygons, origin, width, height, rotation, resolution, verge=None, skeleton="feature", refine=0))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -141,7 +139,11 @@ impl PyScreen {
         resolution: f64,
         verge: Option<PyReadonlyArray2<'_, f64>>,
         skeleton: &str,
+        refine: usize,
     ) -> PyResult<Self> {
+        if refine > 101 {
+            return Err(PyValueError::new_err(format!("refine={refine}: re-project at most 101 times finer")));
+        }
         let thesis = match skeleton {
             "skel3" => true,
             "feature" => false,
@@ -168,7 +170,7 @@ impl PyScreen {
                 None => Screen::from_polygons(&objs, win),
             })
             .map_err(err)?;
-        Ok(PyScreen { screen: Arc::new(screen), planner: OnceLock::new(), thesis })
+        Ok(PyScreen { screen: Arc::new(screen), planner: OnceLock::new(), thesis, refine })
     }
     /// (W, H) in cells.
     #[getter]
@@ -275,6 +277,18 @@ impl PyScreen {
     fn maximal_circles(&self, py: Python<'_>) -> PyResult<Vec<(f64, f64, f64)>> {
         let p = self.planner(py)?;
         Ok(findspace::maximal_circles(&self.screen, p.skeleton()).into_iter().map(|s| (s.centre.x, s.centre.y, s.radius)).collect())
+    }
+    /// Passages found by re-projection (IV.4.5): (object names, points (n, 2), length, clearance).
+    #[allow(clippy::type_complexity)]
+    fn passages<'py>(&self, py: Python<'py>) -> PyResult<Vec<(Vec<String>, Bound<'py, PyArray2<f64>>, f64, f64)>> {
+        let p = self.planner(py)?;
+        p.passages
+            .iter()
+            .map(|q| {
+                let names = q.objects.iter().map(|&o| self.screen.names[o as usize].clone()).collect();
+                Ok((names, points_array(py, &q.points)?, q.length, q.clearance))
+            })
+            .collect()
     }
     /// Which skeleton the planner uses: "skel3" or "feature".
     #[getter]

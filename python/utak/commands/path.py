@@ -34,6 +34,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--radius", type=float, default=0.0, help="move a circle of this radius (default 0: a point)")
     p.add_argument("--tighten", choices=("exact", "thesis", "none"), default="exact", help="rope-tightening (default exact)")
     p.add_argument("--skeleton", choices=("feature", "skel3"), default="feature", help="skeleton to search (default feature; skel3 is the thesis's)")
+    p.add_argument("--refine", type=int, default=0, help="re-project where objects touch this many times finer (IV.4.5; default 0: off)")
     p.add_argument("--scale", type=int, default=None, help="pixels per screen cell")
     p.set_defaults(run=run)
 
@@ -41,7 +42,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     spec: int | str = int(args.world) if str(args.world).isdigit() else args.world
     world = utak.World.coerce(spec)
-    scr = Screen.from_world(world, resolution=args.resolution, skeleton=args.skeleton)
+    scr = Screen.from_world(world, resolution=args.resolution, skeleton=args.skeleton, refine=args.refine)
     routes = find_path(scr, args.start, args.goal, k=args.k, radius=args.radius, tighten=args.tighten)
     for n, r in enumerate(routes, start=1):
         print(f"route {n}: length {r.length:.3f} (laid {r.skeletal_length:.3f}), clearance {r.clearance:.3f}")

@@ -35,6 +35,9 @@ class Screen:
         The skeleton path-finding uses: the contact-discontinuity skeleton of the exact
         Euclidean feature transform (default: fast, few spurs), or the thesis's SKEL-3
         (:func:`utak.skeleton`, slower to prepare and with every digitisation branch).
+    refine : int, optional
+        Where two objects touch on the screen, re-project a small window ``refine`` times
+        finer and let routes through any passage found there (IV.4.5); 0 (default) does not.
 
     Notes
     -----
@@ -65,6 +68,7 @@ class Screen:
         resolution: float = 1.0,
         verge: Any = None,
         skeleton: str = "feature",
+        refine: int = 0,
     ) -> None:
         if not isinstance(polygons, Mapping):
             raise ValueError(f"polygons: expected a mapping of name to points, got {type(polygons).__name__}")
@@ -79,8 +83,10 @@ class Screen:
         v = None if verge is None else points(verge, "verge", 3)
         if skeleton not in ("skel3", "feature"):
             raise ValueError(f"skeleton: {skeleton!r} must be 'skel3' or 'feature'")
-        self._core = _core.ShapeScreen(names, polys, (ox, oy), w, h, rot, res, v, skeleton)
-        self._args = (dict(zip(names, polys)), (ox, oy), w, h, rot, res, v, skeleton)
+        if isinstance(refine, bool) or not isinstance(refine, (int, np.integer)) or not 0 <= int(refine) <= 101:
+            raise ValueError(f"refine: {refine!r} must be an integer from 0 to 101")
+        self._core = _core.ShapeScreen(names, polys, (ox, oy), w, h, rot, res, v, skeleton, int(refine))
+        self._args = (dict(zip(names, polys)), (ox, oy), w, h, rot, res, v, skeleton, int(refine))
         self._labels: tuple[npt.NDArray[np.int32], list[list[int]]] | None = None
 
     @classmethod
@@ -90,6 +96,7 @@ class Screen:
         bounds: tuple[float, float, float, float],
         resolution: float = 1.0,
         skeleton: str = "feature",
+        refine: int = 0,
     ) -> Screen:
         """Project named polygons over the rectangle ``bounds = (x0, y0, x1, y1)``; outside it
         is obstacle.
@@ -102,7 +109,9 @@ class Screen:
             The window, axis-aligned.
         resolution : float, optional
             Cells per world unit.
-        skeleton : {"skel3", "feature"}, optional
+        skeleton : {"feature", "skel3"}, optional
+            See :class:`Screen`.
+        refine : int, optional
             See :class:`Screen`.
 
         Returns
@@ -124,7 +133,7 @@ class Screen:
             raise ValueError(f"bounds: expected (x0, y0, x1, y1), got {bounds!r}") from e
         if not (x1 > x0 and y1 > y0):
             raise ValueError(f"bounds: {bounds!r} must have x1 > x0 and y1 > y0")
-        return cls(polygons, (x0, y0), x1 - x0, y1 - y0, 0.0, resolution, skeleton=skeleton)
+        return cls(polygons, (x0, y0), x1 - x0, y1 - y0, 0.0, resolution, skeleton=skeleton, refine=refine)
 
     @classmethod
     def from_world(
@@ -133,6 +142,7 @@ class Screen:
         resolution: float = 1.0,
         window: tuple[float, float, float, float, float] | None = None,
         skeleton: str = "feature",
+        refine: int = 0,
     ) -> Screen:
         """Project a world (a :class:`utak.World`, or anything with ``size``, ``verge`` and
         ``objects`` whose items have ``name`` and ``polygon``) onto a screen.
@@ -145,7 +155,9 @@ class Screen:
             Cells per TABLE square.
         window : (x0, y0, width, height, rotation), optional
             A window onto part of the world; default the whole TABLE.
-        skeleton : {"skel3", "feature"}, optional
+        skeleton : {"feature", "skel3"}, optional
+            See :class:`Screen`.
+        refine : int, optional
             See :class:`Screen`.
 
         Returns
@@ -172,12 +184,12 @@ class Screen:
         polys = {str(o.name): o.polygon for o in objects}
         if window is None:
             wdt, hgt = float(size[0]), float(size[1])
-            return cls(polys, (0.0, 0.0), wdt, hgt, 0.0, resolution, verge, skeleton)
+            return cls(polys, (0.0, 0.0), wdt, hgt, 0.0, resolution, verge, skeleton, refine)
         try:
             x0, y0, wdt, hgt, rot = (float(v) for v in window)
         except (TypeError, ValueError) as e:
             raise ValueError(f"window: expected (x0, y0, width, height, rotation), got {window!r}") from e
-        return cls(polys, (x0, y0), wdt, hgt, rot, resolution, verge, skeleton)
+        return cls(polys, (x0, y0), wdt, hgt, rot, resolution, verge, skeleton, refine)
 
     def __reduce__(self) -> tuple[Any, ...]:
         return (Screen, self._args)
@@ -243,6 +255,11 @@ class Screen:
         """(H, W) float64: distance from each cell centre to the nearest obstacle cell centre,
         world units (the quench function on the skeleton)."""
         return self._core.quench()
+
+    def passages(self) -> list[tuple[list[str], npt.NDArray[np.float64], float, float]]:
+        """Passages found by re-projection where objects touch (needs ``refine > 0``): object
+        names, the fine path (n, 2), its length and clearance. Thesis IV.4.5."""
+        return self._core.passages()
 
     @property
     def skeleton_kind(self) -> str:

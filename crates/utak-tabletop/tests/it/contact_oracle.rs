@@ -317,12 +317,18 @@ pub(crate) fn body_contact(poly: &[P2], m: Motion, ob: Region, tmax: f64) -> Opt
             if t0 == 0.0 {
                 return Some(Hit { t: 0.0, late: 0.0, early: 0.0 });
             }
-            // The slowest approach among the events at t0 bounds the tolerance's effect.
-            let mut late: f64 = 0.0;
+            // The slowest approach among the events at t0 bounds the tolerance's effect. A
+            // grazing event (a vertex's circle tangent to an edge, rate ~ 0) is also
+            // ill-conditioned: its angle is only known to about sqrt(machine epsilon), either
+            // way, in the implementation as in this oracle.
+            let (mut late, mut early): (f64, f64) = (0.0, 0.0);
             for e in ev.iter().filter(|e| (e.0 - t0).abs() <= 1e-12) {
                 late = late.max(3.0 * TOL / e.1.max(RATE_FLOOR * e.2).max(1e-300));
+                if e.1 < RATE_FLOOR * e.2 {
+                    early = early.max(1e-7);
+                }
             }
-            return Some(Hit { t: t0, late, early: 0.0 });
+            return Some(Hit { t: t0, late, early });
         }
     }
     None
@@ -994,7 +1000,9 @@ fn long_motions_on_a_large_table_match_oracle() {
     for case in 0..20 * deep() {
         let (w, h) = (60usize, 60usize);
         let (verge, mut objects) = random_world(&mut rng, w, h, 25);
-        let stick = place(&shapes::stick(), rng.range(0.0, 6.3), P2::new(30.0, 30.0));
+        // In general position: no vertex on a grid line (the generic overlap predicate
+        // needs that).
+        let stick = place(&shapes::stick(), rng.range(0.0, 6.3), P2::new(rng.range(29.0, 31.0), rng.range(29.0, 31.0)));
         let sq = oracle_squares(&stick, w, h, TOL);
         objects.retain(|o| oracle_squares(&o.polygon, w, h, TOL).iter().all(|s| !sq.contains(s) && !near(s, &sq)));
         let n = objects.len();

@@ -6,14 +6,20 @@
 //! on its left and right. [`Skeletal`] asks exactly that, so any skeleton can drive SHAPE.
 //!
 //! [`FeatureSkeleton`] marks a free cell skeletal when a 4-neighbour's contact is not
-//! neighbourly to its own (the SKEL-3 idea of V.2.4 applied to exact Euclidean contacts): the
-//! two contacts are more than one diagonal apart and either lie on different objects or
-//! subtend a wide angle (`jump >= ridge_ratio * height`, which drops the spurs of digitised
-//! slanted edges, V.2.7). Both cells of such a pair are marked, so the skeleton is a band up to
-//! two cells wide that stays connected across every ridge.
+//! neighbourly to its own (the SKEL-3 idea of V.2.4 applied to exact Euclidean contacts). Each
+//! contact cell is traced back to the Cartesian edge nearest its centre (among the rings of the
+//! objects on it), and two contacts more than a diagonal apart are neighbourly when they lie on
+//! one edge, or on one ring with only convex corners (seen from free space) between their
+//! edges — so the steps of a digitised slanted edge, and the outside of a convex corner, make
+//! no branch (the superfluous branches of V.2.7 never appear), while a concave corner, a
+//! corridor or two different objects do, the last two only where the contacts also subtend a
+//! wide angle (`jump >= ridge_ratio * height`). Both cells of such a pair are marked, so the
+//! skeleton is a band up to two cells wide that stays connected across every ridge.
 
 use crate::distance::FeatureMap;
 use crate::screen::Screen;
+use std::collections::HashMap;
+use utak_tabletop::geom::{orient, point_segment_distance};
 
 /// A skeleton of the free cells of a screen, as SHAPE uses it.
 pub trait Skeletal: Send + Sync {
@@ -53,7 +59,9 @@ impl FeatureSkeleton {
     pub fn from_features(scr: &Screen, fm: FeatureMap, ridge_ratio: f64) -> FeatureSkeleton {
         let (w, h) = (fm.w, fm.h);
         let mut skel = vec![false; w * h];
-        let label = |c: (i64, i64)| scr.labels_at(c.0, c.1).first().copied().unwrap_or(0);
+        let edges = ContactEdges::new(scr);
+        let mut cache: HashMap<(i64, i64), (usize, usize)> = HashMap::new();
+        let mut edge_of = |c: (i64, i64)| *cache.entry(c).or_insert_with(|| edges.nearest(scr, c));
         for j in 0..h {
             for i in 0..w {
                 let a = j * w + i;
@@ -74,8 +82,16 @@ impl FeatureSkeleton {
                     if jump2 <= 2.0 {
                         continue;
                     }
+                    let (ea, eb) = (edge_of(ca), edge_of(cb));
                     let height2 = fm.sqd[a].min(fm.sqd[b]) as f64;
-                    if label(ca) != label(cb) || jump2 >= ridge_ratio * ridge_ratio * height2 {
+                    let ridge = if ea.0 != eb.0 {
+                        true
+                    } else if ea.1 == eb.1 {
+                        false
+                    } else {
+                        !edges.convex_between(ea.0, ea.1, eb.1) && jump2 >= ridge_ratio * ridge_ratio * height2
+                    };
+                    if ridge {
                         skel[a] = true;
                         skel[b] = true;
                     }
@@ -186,5 +202,68 @@ impl Skeletal for ThesisSkeleton {
                 }
             }
         }
+    }
+}
+
+/// The Cartesian edges behind contact cells.
+struct ContactEdges {
+    /// For each ring: its id and whether each vertex is a concave corner of free space.
+    rings: Vec<(u32, Vec<bool>)>,
+}
+
+impl ContactEdges {
+    fn new(scr: &Screen) -> ContactEdges {
+        let rings = scr
+            .cartesian
+            .rings
+            .iter()
+            .map(|r| {
+                let n = r.pts.len();
+                let concave = (0..n)
+                    .map(|k| {
+                        let left = orient(r.pts[(k + n - 1) % n], r.pts[k], r.pts[(k + 1) % n]) > 0.0;
+                        // Material inside: a reflex vertex; material outside: a convex one.
+                        left == r.outside
+                    })
+                    .collect();
+                (r.id, concave)
+            })
+            .collect();
+        ContactEdges { rings }
+    }
+    /// `(ring, edge)` nearest the centre of contact cell `c` among the rings of its objects.
+    fn nearest(&self, scr: &Screen, c: (i64, i64)) -> (usize, usize) {
+        let ids = scr.labels_at(c.0, c.1);
+        let p = scr.centre(c.0, c.1);
+        let mut best = (f64::INFINITY, (usize::MAX, 0));
+        for (k, (id, _)) in self.rings.iter().enumerate() {
+            if !ids.contains(id) {
+                continue;
+            }
+            let pts = &scr.cartesian.rings[k].pts;
+            let n = pts.len();
+            for e in 0..n {
+                let d = point_segment_distance(p, pts[e], pts[(e + 1) % n]);
+                if d < best.0 {
+                    best = (d, (k, e));
+                }
+            }
+        }
+        if best.1 .0 == usize::MAX {
+            // No ring for it (cannot happen for screens built by this crate): its own class.
+            return (usize::MAX - c.0 as usize % 1024, 0);
+        }
+        best.1
+    }
+    /// Whether one of the two ways round ring `k` from edge `e` to edge `f` passes only
+    /// vertices that are not concave corners of free space (at most 16 of them).
+    fn convex_between(&self, k: usize, e: usize, f: usize) -> bool {
+        let Some((_, concave)) = self.rings.get(k) else { return false };
+        let n = concave.len();
+        let way = |from: usize, to: usize| {
+            let steps = (to + n - from) % n;
+            steps <= 16 && (1..=steps).all(|s| !concave[(from + s) % n])
+        };
+        way(e, f) || way(f, e)
     }
 }

@@ -138,8 +138,13 @@ impl Planner {
     /// Prepare a screen with the stand-in skeleton ([`FeatureSkeleton`]).
     pub fn new(screen: impl Into<Arc<Screen>>) -> Planner {
         let screen = screen.into();
+        let t0 = std::time::Instant::now();
         let features = FeatureMap::new(&screen.blocked(), screen.width(), screen.height());
+        let t1 = t0.elapsed().as_secs_f64();
         let sk = FeatureSkeleton::from_features(&screen, features.clone(), 0.35);
+        if std::env::var_os("UTAK_SHAPE_TIMING").is_some() {
+            eprintln!("planner: features {t1:.3}s, skeleton {:.3}s", t0.elapsed().as_secs_f64());
+        }
         Planner::build(screen, features, Box::new(sk))
     }
     /// Prepare a screen with the thesis's SKEL-3 skeleton ([`crate::skeletal::ThesisSkeleton`]).
@@ -158,7 +163,11 @@ impl Planner {
         Ok(Planner::build(screen, features, skel))
     }
     fn build(screen: Arc<Screen>, features: FeatureMap, skel: Box<dyn Skeletal>) -> Planner {
+        let tc = std::time::Instant::now();
         let cuts = Cuts::new(&screen);
+        if std::env::var_os("UTAK_SHAPE_TIMING").is_some() {
+            eprintln!("planner: cuts {:.3}s", tc.elapsed().as_secs_f64());
+        }
         let (w, h) = (screen.width(), screen.height());
         let timing = std::env::var_os("UTAK_SHAPE_TIMING").is_some();
         let t0 = std::time::Instant::now();

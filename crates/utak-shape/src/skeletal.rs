@@ -57,47 +57,63 @@ impl FeatureSkeleton {
     }
     /// Build from an existing feature transform of `scr`.
     pub fn from_features(scr: &Screen, fm: FeatureMap, ridge_ratio: f64) -> FeatureSkeleton {
+        use rayon::prelude::*;
         let (w, h) = (fm.w, fm.h);
-        let mut skel = vec![false; w * h];
         let edges = ContactEdges::new(scr);
-        let mut cache: HashMap<(i64, i64), (usize, usize)> = HashMap::new();
-        let mut edge_of = |c: (i64, i64)| *cache.entry(c).or_insert_with(|| edges.nearest(scr, c));
-        for j in 0..h {
-            for i in 0..w {
-                let a = j * w + i;
-                if fm.sqd[a] == 0 {
-                    continue;
+        // Whether the pair (cell, east neighbour) and the pair (cell, north neighbour) straddle
+        // a ridge; rows in parallel, each thread with its own cache of contact edges.
+        let mut east = vec![false; w * h];
+        let mut north = vec![false; w * h];
+        east.par_chunks_mut(w.max(1)).zip(north.par_chunks_mut(w.max(1))).enumerate().for_each_init(
+            HashMap::new,
+            |cache: &mut HashMap<(i64, i64), (usize, usize)>, (j, (er, nr))| {
+                let mut edge_of = |c: (i64, i64)| *cache.entry(c).or_insert_with(|| edges.nearest(scr, c));
+                for i in 0..w {
+                    let a = j * w + i;
+                    if fm.sqd[a] == 0 {
+                        continue;
+                    }
+                    for (k, (ni, nj)) in [(i + 1, j), (i, j + 1)].into_iter().enumerate() {
+                        if ni >= w || nj >= h {
+                            continue;
+                        }
+                        let b = nj * w + ni;
+                        if fm.sqd[b] == 0 {
+                            continue;
+                        }
+                        let (ca, cb) = (fm.contact(a), fm.contact(b));
+                        let (dx, dy) = (ca.0 - cb.0, ca.1 - cb.1);
+                        let jump2 = (dx * dx + dy * dy) as f64;
+                        if jump2 <= 2.0 {
+                            continue;
+                        }
+                        let (ea, eb) = (edge_of(ca), edge_of(cb));
+                        let height2 = fm.sqd[a].min(fm.sqd[b]) as f64;
+                        let ridge = if ea.0 != eb.0 {
+                            true
+                        } else if ea.1 == eb.1 {
+                            false
+                        } else {
+                            !edges.convex_between(ea.0, ea.1, eb.1) && jump2 >= ridge_ratio * ridge_ratio * height2
+                        };
+                        if ridge {
+                            if k == 0 {
+                                er[i] = true;
+                            } else {
+                                nr[i] = true;
+                            }
+                        }
+                    }
                 }
-                for (ni, nj) in [(i + 1, j), (i, j + 1)] {
-                    if ni >= w || nj >= h {
-                        continue;
-                    }
-                    let b = nj * w + ni;
-                    if fm.sqd[b] == 0 {
-                        continue;
-                    }
-                    let (ca, cb) = (fm.contact(a), fm.contact(b));
-                    let (dx, dy) = (ca.0 - cb.0, ca.1 - cb.1);
-                    let jump2 = (dx * dx + dy * dy) as f64;
-                    if jump2 <= 2.0 {
-                        continue;
-                    }
-                    let (ea, eb) = (edge_of(ca), edge_of(cb));
-                    let height2 = fm.sqd[a].min(fm.sqd[b]) as f64;
-                    let ridge = if ea.0 != eb.0 {
-                        true
-                    } else if ea.1 == eb.1 {
-                        false
-                    } else {
-                        !edges.convex_between(ea.0, ea.1, eb.1) && jump2 >= ridge_ratio * ridge_ratio * height2
-                    };
-                    if ridge {
-                        skel[a] = true;
-                        skel[b] = true;
-                    }
-                }
-            }
-        }
+            },
+        );
+        let skel: Vec<bool> = (0..w * h)
+            .into_par_iter()
+            .map(|c| {
+                let (i, j) = (c % w, c / w);
+                east[c] || north[c] || (i > 0 && east[c - 1]) || (j > 0 && north[c - w])
+            })
+            .collect();
         FeatureSkeleton { fm, skel }
     }
     /// The skeletal mask, row-major.
@@ -206,6 +222,7 @@ impl Skeletal for ThesisSkeleton {
 }
 
 /// The Cartesian edges behind contact cells.
+#[derive(Clone, Debug)]
 struct ContactEdges {
     /// For each ring: its id and whether each vertex is a concave corner of free space.
     rings: Vec<(u32, Vec<bool>)>,

@@ -675,7 +675,9 @@ fn run_held_motions_cfg(cfg: Config, seed: u64, cases: usize) {
                     assert!((*b - *a - v).norm() < 1e-9, "{what}: object did not move rigidly with Utak");
                 }
             } else {
-                let phi = rng.range(-std::f64::consts::PI, std::f64::consts::PI);
+                // Some turns of more than a revolution (checked over one: contacts repeat).
+                let span = if rng.chance(0.1) { 3.0 * std::f64::consts::PI } else { std::f64::consts::PI };
+                let phi = rng.range(-span, span);
                 let m = Motion::Rotate(p, phi >= 0.0);
                 let hit = if mode == Mode::Exact {
                     body_contact_exact(&t, k, m, phi.abs())

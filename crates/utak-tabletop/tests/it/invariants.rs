@@ -350,6 +350,42 @@ fn copies_are_independent_and_replay_identically() {
     }
 }
 
+/// The oracle's strict grasp (figure III.13 as docs/tabletop.md fixes it): refused unless
+/// the 20 squares nearest Utak's (centre distance^2 1, 2, 4, 5) are empty; candidates are the
+/// movable objects' squares in the ring of 24 next (8, 9, 10, 13), ordered by bearing
+/// clockwise from north (then by distance); no option picks the first, a colour the first
+/// of that colour, a direction the nearest bearing.
+fn strict_pick(t: &Tabletop, tab: &[Option<usize>], g: Grasp) -> Option<usize> {
+    let (ui, uj) = t.utak_square();
+    let (w, h) = (t.width() as i64, t.height() as i64);
+    let code = |i: i64, j: i64| if i < 0 || j < 0 || i >= w || j >= h { 1 } else { tab[(j * w + i) as usize].unwrap() };
+    let mut ring = Vec::new();
+    for dj in -3i64..=3 {
+        for di in -3i64..=3 {
+            let r2 = di * di + dj * dj;
+            let c = code(ui + di, uj + dj);
+            if [1, 2, 4, 5].contains(&r2) && c != 0 {
+                return None;
+            }
+            if [8, 9, 10, 13].contains(&r2) && c >= 2 && t.bodies()[c - 2].movable {
+                ring.push(((di as f64).atan2(dj as f64).rem_euclid(std::f64::consts::TAU), r2, c - 2));
+            }
+        }
+    }
+    ring.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    match g {
+        Grasp::Any => ring.first().map(|c| c.2),
+        Grasp::Colour(col) => ring.iter().find(|c| t.bodies()[c.2].colour == col).map(|c| c.2),
+        Grasp::Direction(d) => {
+            let gap = |b: f64| {
+                let x = (b - d).rem_euclid(std::f64::consts::TAU);
+                x.min(std::f64::consts::TAU - x)
+            };
+            ring.iter().min_by(|a, b| gap(a.0).total_cmp(&gap(b.0))).map(|c| c.2)
+        }
+    }
+}
+
 /// The grasp rule of figure III.13 (`strict_grasp`): a grasp succeeds only with the 20
 /// squares nearest Utak's empty and the object in the ring of 24 next; then no point of the
 /// object lies within sqrt 2 of Utak, so the overlay problem never arises: Utak's square is
@@ -367,8 +403,15 @@ fn strict_grasp_never_overlays() {
             let a = random_action(&mut rng, &t);
             let was_free = t.holding().is_none();
             let tab = if was_free && matches!(a, Act::Hold(_)) { oracle_table(&t) } else { Vec::new() };
+            let expect = match a {
+                Act::Hold(g) if was_free => Some(strict_pick(&t, &tab, g)),
+                _ => None,
+            };
             let r = apply(&mut t, a);
             let what = format!("seed {seed} step {step}: {a:?}");
+            if let Some(want) = expect {
+                assert_eq!(t.holding(), want, "{what}: strict grasp picked {:?}", r.object);
+            }
             if was_free && r.response == Response::Ok && matches!(a, Act::Hold(_)) {
                 grasps += 1;
                 let k = t.holding().unwrap();

@@ -852,7 +852,7 @@ fn aligned_world(rng: &mut Rng, cfg: &Config) -> Option<Tabletop> {
             .iter()
             .map(|&p| {
                 let v = p.rotated_cw(rot);
-                P2::new(v.x.round_ties_even_half(), v.y.round_ties_even_half()) + at
+                P2::new(v.x.snap_half(), v.y.snap_half()) + at
             })
             .collect();
         if poly.iter().any(|p| p.x < 1.0 || p.y < 1.0 || p.x > 17.0 || p.y > 17.0) {
@@ -900,11 +900,11 @@ fn aligned_world(rng: &mut Rng, cfg: &Config) -> Option<Tabletop> {
 }
 
 trait HalfRound {
-    fn round_ties_even_half(self) -> f64;
+    fn snap_half(self) -> f64;
 }
 impl HalfRound for f64 {
     /// Snap to the nearest multiple of 0.5 (removes the rounding of 90-degree rotations).
-    fn round_ties_even_half(self) -> f64 {
+    fn snap_half(self) -> f64 {
         (self * 2.0).round() / 2.0
     }
 }

@@ -189,6 +189,7 @@ impl PyScreen {
         self.screen.names.clone()
     }
     /// (H, W) int32 label-set index of every cell (0 = free) and the sets (tuples of ids).
+    #[allow(clippy::type_complexity)]
     fn label_sets<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyArray2<i32>>, Vec<Vec<u32>>)> {
         let (cells, sets) = self.screen.label_sets();
         let v: Vec<i32> = cells.iter().map(|&c| c as i32).collect();

@@ -510,7 +510,9 @@ impl Planner {
             contacts.clear();
             let idx = scr.index(xy[m].0 as usize, xy[m].1 as usize);
             self.skel.contacts(idx, &mut contacts);
-            let (mut left, mut right): (Option<(f64, u32)>, Option<(f64, u32)>) = (None, None);
+            // Nearest (distance, object) seen on each side.
+            let mut left: Option<(f64, u32)> = None;
+            let mut right: Option<(f64, u32)> = None;
             for &(ci, cj) in &contacts {
                 let v = ((ci - xy[m].0) as f64, (cj - xy[m].1) as f64);
                 let side = d.0 * v.1 - d.1 * v.0;

@@ -116,8 +116,11 @@ pub struct Screen {
     pub names: Vec<String>,
     /// The Cartesian obstacles in world coordinates (objects, verge, window edge).
     pub cartesian: Obstacles,
-    source: (Option<Vec<P2>>, Vec<(String, Vec<P2>)>),
+    source: Source,
 }
+
+/// What a screen was projected from: the verge, if any, and the named polygons.
+type Source = (Option<Vec<P2>>, Vec<(String, Vec<P2>)>);
 
 /// The id of the verge (and of everything outside the window).
 pub const VERGE: u32 = 0;

@@ -75,7 +75,9 @@ pub fn shortest_distance(a: &[P2], b: &[P2], resolution: f64) -> Result<Gap> {
     let (w, h) = (scr.width(), scr.height());
     let fm = FeatureMap::unframed(&scr.blocked(), w, h);
     let owner = |c: (i64, i64)| scr.labels_at(c.0, c.1).to_vec();
-    let mut pairs: Vec<(f64, (i64, i64), (i64, i64))> = Vec::new();
+    // (distance, contact on a, contact on b) of every inter-shape pair.
+    type Pair = (f64, (i64, i64), (i64, i64));
+    let mut pairs: Vec<Pair> = Vec::new();
     for j in 0..h {
         for i in 0..w {
             let x = scr.index(i, j);

@@ -41,6 +41,27 @@ impl Contacts {
     /// assert_eq!(c.get(g.index(0, 0)).len(), 3);
     /// ```
     pub fn compute(g: &Grid, h: &Heights, conn: Connectivity) -> Contacts {
+        Contacts::compute_with(g, h, conn, |_, _| {})
+    }
+
+    /// [`Contacts::compute`], calling `done(contacts, p)` in the second forward scan as soon
+    /// as free cell `p`'s contacts are final (those of every cell before it in raster order
+    /// are final too), so that later stages can run in the same scan.
+    ///
+    /// ```
+    /// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights, contact::Contacts};
+    /// let g = Grid::from_labels(&[0; 4], 4, 1).unwrap();
+    /// let h = Heights::compute(&g, Connectivity::C8);
+    /// let mut seen = 0;
+    /// Contacts::compute_with(&g, &h, Connectivity::C8, |_, _| seen += 1);
+    /// assert_eq!(seen, 4);
+    /// ```
+    pub fn compute_with(
+        g: &Grid,
+        h: &Heights,
+        conn: Connectivity,
+        mut done: impl FnMut(&Contacts, usize),
+    ) -> Contacts {
         let n = g.labels.len();
         let mut ct: Vec<u32> = (0..n as u32).collect();
         for p in g.interior() {
@@ -67,6 +88,7 @@ impl Contacts {
             for p in row..row + g.w {
                 if g.labels[p] == 0 {
                     c.pass(p, &up, h, true, &mut parents, &mut scratch);
+                    done(&c, p);
                 }
             }
         }

@@ -145,19 +145,32 @@ impl Skeleton {
     /// assert_eq!(sk.height(0, 0), 1.0);
     /// ```
     pub fn compute(grid: Grid, o: Options) -> Skeleton {
-        let (heights, contacts) = if o.parallel {
-            parallel::heights_and_contacts(&grid, o.connectivity)
-        } else if o.connectivity == Connectivity::Euclidean {
-            euclid::heights_and_contacts(&grid)
-        } else {
-            let h = Heights::compute(&grid, o.connectivity);
-            let c = Contacts::compute(&grid, &h, o.connectivity);
-            (h, c)
+        let serial8 = !o.parallel && o.connectivity != Connectivity::Euclidean;
+        let heights = if serial8 { Some(Heights::compute(&grid, o.connectivity)) } else { None };
+        let (heights, contacts, fused) = match heights {
+            Some(h) if o.algorithm != Algorithm::Skel1 => {
+                let (c, r, p) = RidgePoints::with_contacts(&grid, &h, o.connectivity);
+                (h, c, Some((r, p)))
+            }
+            Some(h) => {
+                let c = Contacts::compute(&grid, &h, o.connectivity);
+                (h, c, None)
+            }
+            None if o.parallel => {
+                let (h, c) = parallel::heights_and_contacts(&grid, o.connectivity);
+                (h, c, None)
+            }
+            None => {
+                let (h, c) = euclid::heights_and_contacts(&grid);
+                (h, c, None)
+            }
         };
-        let (ridge, points) = match o.algorithm {
-            Algorithm::Skel1 => (skel1::skel1_points(&grid, &heights, o.connectivity), None),
-            Algorithm::Skel2 => (skel2::ridge_cells(&grid, &contacts), None),
-            Algorithm::Skel3 => {
+        let (ridge, points) = match (o.algorithm, fused) {
+            (Algorithm::Skel1, _) => (skel1::skel1_points(&grid, &heights, o.connectivity), None),
+            (Algorithm::Skel2, Some((r, _))) => (r, None),
+            (Algorithm::Skel3, Some((r, p))) => (r, Some(p)),
+            (Algorithm::Skel2, None) => (skel2::ridge_cells(&grid, &contacts), None),
+            (Algorithm::Skel3, None) => {
                 let r = skel2::ridge_cells(&grid, &contacts);
                 let p = if o.parallel {
                     parallel::ridge_points(&grid, &contacts)

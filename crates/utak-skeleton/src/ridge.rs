@@ -124,28 +124,38 @@ pub fn coarse(g: &Grid, h: &Heights, cells: &[bool], pts: Option<&RidgePoints>) 
     let n = g.labels.len();
     let pw = g.pw;
     let mut st = vec![0u8; n];
-    for p in g.interior() {
-        if g.labels[p] == 0 {
-            st[p] = IN | if cells[p] { ANCHOR } else { 0 };
-        }
-    }
-    if let Some(r) = pts {
-        for p in g.interior() {
-            if r.east[p] {
-                st[p] |= ANCHOR;
-                st[p + 1] |= ANCHOR;
-            }
-            if r.south[p] {
-                st[p] |= ANCHOR;
-                st[p + pw] |= ANCHOR;
+    let pad = crate::grid::PAD;
+    let rows = || (0..g.h).map(|j| (j + pad) * pw + pad).map(|r| r..r + g.w);
+    for r in rows() {
+        for p in r {
+            if g.labels[p] == 0 {
+                st[p] = IN | if cells[p] { ANCHOR } else { 0 };
             }
         }
     }
-    let q = |p: usize| (4.0 * h.value[p]).min(u16::MAX as f64) as usize;
+    if let Some(rp) = pts {
+        for r in rows() {
+            for p in r {
+                if rp.east[p] {
+                    st[p] |= ANCHOR;
+                    st[p + 1] |= ANCHOR;
+                }
+                if rp.south[p] {
+                    st[p] |= ANCHOR;
+                    st[p + pw] |= ANCHOR;
+                }
+            }
+        }
+    }
+    let mut bucket = vec![0u16; n];
     let mut counts = vec![0u32; 1 << 16];
-    for p in g.interior() {
-        if st[p] & (IN | ANCHOR) == IN {
-            counts[q(p)] += 1;
+    for r in rows() {
+        for p in r {
+            if st[p] & (IN | ANCHOR) == IN {
+                let b = (4.0 * h.value[p]).min(u16::MAX as f64) as u16;
+                bucket[p] = b;
+                counts[b as usize] += 1;
+            }
         }
     }
     let nb = counts.iter().rposition(|&c| c > 0).map_or(0, |b| b + 1);
@@ -155,13 +165,16 @@ pub fn coarse(g: &Grid, h: &Heights, cells: &[bool], pts: Option<&RidgePoints>) 
     }
     let mut fill = start.clone();
     let mut order = vec![0u32; start[nb] as usize];
-    for p in g.interior() {
-        if st[p] & (IN | ANCHOR) == IN {
-            let b = q(p);
-            order[fill[b] as usize] = p as u32;
-            fill[b] += 1;
+    for r in rows() {
+        for p in r {
+            if st[p] & (IN | ANCHOR) == IN {
+                let b = bucket[p] as usize;
+                order[fill[b] as usize] = p as u32;
+                fill[b] += 1;
+            }
         }
     }
+    drop(bucket);
     let nbrs = |p: usize| [p + 1, p + 1 - pw, p - pw, p - 1 - pw, p - 1, p - 1 + pw, p + pw, p + 1 + pw];
     let mask = |st: &[u8], p: usize| {
         nbrs(p).iter().enumerate().fold(0u8, |m, (k, &y)| m | (st[y] & IN) << k)

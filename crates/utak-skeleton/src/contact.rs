@@ -79,7 +79,7 @@ impl Contacts {
             let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
             for p in (row..row + g.w).rev() {
                 if g.labels[p] == 0 {
-                    c.pass(p, &lo, h, false, &mut parents, &mut scratch);
+                    c.pass(p, &lo, &h.exact, false, &mut parents, &mut scratch);
                 }
             }
         }
@@ -87,12 +87,57 @@ impl Contacts {
             let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
             for p in row..row + g.w {
                 if g.labels[p] == 0 {
-                    c.pass(p, &up, h, true, &mut parents, &mut scratch);
+                    c.pass(p, &up, &h.exact, true, &mut parents, &mut scratch);
                     done(&c, p);
                 }
             }
         }
         c
+    }
+
+    /// Heights and contacts in three scans: the forward height scan, the backward one with
+    /// the contact unions over LOWER parents of each cell as soon as its height is final
+    /// (SKEL-2's step 2), and the second forward scan (step 3), calling `done(contacts, p)`
+    /// as in [`Contacts::compute_with`].
+    ///
+    /// ```
+    /// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights, contact::Contacts};
+    /// let g = Grid::from_labels(&[0, 0, 1, 0, 0, 0], 3, 2).unwrap();
+    /// let (h, c) = Contacts::scans(&g, Connectivity::C8, |_, _| {});
+    /// let c2 = Contacts::compute(&g, &h, Connectivity::C8);
+    /// assert!(g.interior().all(|p| c.get(p) == c2.get(p)));
+    /// ```
+    pub fn scans(
+        g: &Grid,
+        conn: Connectivity,
+        mut done: impl FnMut(&Contacts, usize),
+    ) -> (Heights, Contacts) {
+        let n = g.labels.len();
+        let mut ct: Vec<u32> = (0..n as u32).collect();
+        for p in g.interior() {
+            if g.labels[p] == 0 {
+                ct[p] = EMPTY;
+            }
+        }
+        let mut c = Contacts { ct, pool: Vec::new() };
+        let (up, lo) = links(conn);
+        let up = offsets(g, &up);
+        let lo = offsets(g, &lo);
+        let mut scratch = Vec::with_capacity(64);
+        let mut parents = Vec::with_capacity(16);
+        let h = Heights::compute_with(g, conn, |exact, p| {
+            c.pass(p, &lo, exact, false, &mut parents, &mut scratch);
+        });
+        for j in 0..g.h {
+            let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
+            for p in row..row + g.w {
+                if g.labels[p] == 0 {
+                    c.pass(p, &up, &h.exact, true, &mut parents, &mut scratch);
+                    done(&c, p);
+                }
+            }
+        }
+        (h, c)
     }
 
     /// Build from explicit sets (used by the Euclidean metric), one sorted set per cell.
@@ -133,18 +178,18 @@ impl Contacts {
         &mut self,
         p: usize,
         ls: &[(isize, crate::arith::Exact, f64)],
-        h: &Heights,
+        exact: &[crate::arith::Exact],
         keep: bool,
         parents: &mut Vec<usize>,
         scratch: &mut Vec<u32>,
     ) {
-        let dp = h.exact[p];
+        let dp = exact[p];
         let mut first = if keep { self.ct[p] } else { EMPTY };
         let mut simple = first == EMPTY || first & FLAG == 0;
         if simple {
             for &(off, t, _) in ls {
                 let q = (p as isize + off) as usize;
-                if dp == h.exact[q].add(&t) {
+                if dp == exact[q].add(&t) {
                     let v = self.ct[q];
                     if v == EMPTY {
                         continue;
@@ -164,7 +209,7 @@ impl Contacts {
         parents.clear();
         for &(off, t, _) in ls {
             let q = (p as isize + off) as usize;
-            if dp == h.exact[q].add(&t) {
+            if dp == exact[q].add(&t) {
                 parents.push(q);
             }
         }

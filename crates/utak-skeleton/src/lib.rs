@@ -145,25 +145,20 @@ impl Skeleton {
     /// assert_eq!(sk.height(0, 0), 1.0);
     /// ```
     pub fn compute(grid: Grid, o: Options) -> Skeleton {
-        let serial8 = !o.parallel && o.connectivity != Connectivity::Euclidean;
-        let heights = if serial8 { Some(Heights::compute(&grid, o.connectivity)) } else { None };
-        let (heights, contacts, fused) = match heights {
-            Some(h) if o.algorithm != Algorithm::Skel1 => {
-                let (c, r, p) = RidgePoints::with_contacts(&grid, &h, o.connectivity);
-                (h, c, Some((r, p)))
-            }
-            Some(h) => {
-                let c = Contacts::compute(&grid, &h, o.connectivity);
-                (h, c, None)
-            }
-            None if o.parallel => {
-                let (h, c) = parallel::heights_and_contacts(&grid, o.connectivity);
-                (h, c, None)
-            }
-            None => {
-                let (h, c) = euclid::heights_and_contacts(&grid);
-                (h, c, None)
-            }
+        let serial = !o.parallel && o.connectivity != Connectivity::Euclidean;
+        let (heights, contacts, fused) = if serial && o.algorithm != Algorithm::Skel1 {
+            let (h, c, r, p) = RidgePoints::scans(&grid, o.connectivity);
+            (h, c, Some((r, p)))
+        } else if serial {
+            let h = Heights::compute(&grid, o.connectivity);
+            let c = Contacts::compute(&grid, &h, o.connectivity);
+            (h, c, None)
+        } else if o.parallel {
+            let (h, c) = parallel::heights_and_contacts(&grid, o.connectivity);
+            (h, c, None)
+        } else {
+            let (h, c) = euclid::heights_and_contacts(&grid);
+            (h, c, None)
         };
         let (ridge, points) = match (o.algorithm, fused) {
             (Algorithm::Skel1, _) => (skel1::skel1_points(&grid, &heights, o.connectivity), None),

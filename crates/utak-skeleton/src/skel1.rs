@@ -60,6 +60,26 @@ impl Heights {
     /// assert_eq!(h.value[g.index(2, 2)], 3.0);
     /// ```
     pub fn compute(g: &Grid, conn: Connectivity) -> Heights {
+        Heights::compute_with(g, conn, |_, _| {})
+    }
+
+    /// [`Heights::compute`], calling `final_at(exact, p)` in the backward scan as soon as
+    /// free cell `p`'s height is final (so are those of every cell after it in raster order),
+    /// which lets SKEL-2's contact unions over LOWER links run in the same scan, as the
+    /// thesis writes the algorithm.
+    ///
+    /// ```
+    /// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights};
+    /// let g = Grid::from_labels(&[0; 6], 3, 2).unwrap();
+    /// let mut order = Vec::new();
+    /// Heights::compute_with(&g, Connectivity::C8, |_, p| order.push(p));
+    /// assert_eq!(order.len(), 6);
+    /// ```
+    pub fn compute_with(
+        g: &Grid,
+        conn: Connectivity,
+        mut final_at: impl FnMut(&[Exact], usize),
+    ) -> Heights {
         assert!(conn != Connectivity::Euclidean, "Euclidean heights come from crate::euclid");
         let n = g.labels.len();
         let mut exact = vec![Exact::ZERO; n];
@@ -100,9 +120,11 @@ impl Heights {
                 for k in (0..g.w + 2).rev() {
                     if k >= 2 && g.labels[r0 + k - 2] == 0 {
                         relax8(&mut exact, &mut value, r0 + k - 2, &lo);
+                        final_at(&exact, r0 + k - 2);
                     }
                     if two && k < g.w && g.labels[r1 + k] == 0 {
                         relax8(&mut exact, &mut value, r1 + k, &lo);
+                        final_at(&exact, r1 + k);
                     }
                 }
                 j -= 2;
@@ -119,6 +141,7 @@ impl Heights {
                 for p in (row(j)..row(j) + g.w).rev() {
                     if g.labels[p] == 0 {
                         relax(&mut exact, &mut value, p, &lo);
+                        final_at(&exact, p);
                     }
                 }
             }

@@ -52,29 +52,28 @@ impl RidgePoints {
         RidgePoints { east, south }
     }
 
-    /// Contacts, SKEL-2's ridge cells and SKEL-3's constructed points in one go: the ridge
-    /// tests run inside the contacts' last scan, on each pair as soon as both of its cells
-    /// are final (the thesis's four scans, V.2.6).
+    /// Heights, contacts, SKEL-2's ridge cells and SKEL-3's constructed points in three
+    /// raster scans (the thesis counts four with ridge-following, V.2.6): the ridge tests
+    /// run inside the contacts' last scan, on each pair as soon as both cells are final.
     ///
     /// ```
     /// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights, contact::Contacts, skel2, skel3};
     /// let g = Grid::from_labels(&[0; 40], 20, 2).unwrap();
-    /// let h = Heights::compute(&g, Connectivity::C8);
-    /// let (c, cells, pts) = skel3::RidgePoints::with_contacts(&g, &h, Connectivity::C8);
+    /// let (h, c, cells, pts) = skel3::RidgePoints::scans(&g, Connectivity::C8);
     /// assert_eq!(cells, skel2::ridge_cells(&g, &c));
     /// assert_eq!(pts.south, skel3::RidgePoints::compute(&g, &c).south);
     /// ```
-    pub fn with_contacts(
+    #[allow(clippy::type_complexity)]
+    pub fn scans(
         g: &Grid,
-        h: &crate::skel1::Heights,
         conn: crate::grid::Connectivity,
-    ) -> (Contacts, Vec<bool>, RidgePoints) {
+    ) -> (crate::skel1::Heights, Contacts, Vec<bool>, RidgePoints) {
         let n = g.labels.len();
         let pw = g.pw;
         let mut cells = vec![false; n];
         let mut east = vec![false; n];
         let mut south = vec![false; n];
-        let c = Contacts::compute_with(g, h, conn, |c, p| {
+        let (h, c) = Contacts::scans(g, conn, |c, p| {
             let cp = c.get(p);
             cells[p] = cp.len() > 1;
             if g.labels[p - 1] == 0 && !neighbourly_sets(c.get(p - 1), cp, pw) {
@@ -84,7 +83,7 @@ impl RidgePoints {
                 south[p - pw] = true;
             }
         });
-        (c, cells, RidgePoints { east, south })
+        (h, c, cells, RidgePoints { east, south })
     }
 
     /// Number of constructed ridge points.

@@ -340,6 +340,8 @@ pub(crate) struct Occ {
     w: i64,
     h: i64,
     tab: Vec<usize>,
+    /// For huge TABLEs in a room: the verge is the outer ring, objects' squares listed here.
+    sparse: Option<std::collections::HashMap<(i64, i64), usize>>,
 }
 
 impl Occ {
@@ -350,13 +352,29 @@ impl Occ {
             .enumerate()
             .map(|(s, c)| c.unwrap_or_else(|| panic!("oracle: square {s} claimed twice")))
             .collect();
-        Occ { w: t.width() as i64, h: t.height() as i64, tab }
+        Occ { w: t.width() as i64, h: t.height() as i64, tab, sparse: None }
+    }
+    /// The oracle's occupancy of a room-shaped world (verge half a square in: the outer ring
+    /// of squares) without visiting every square: each object's squares by clipping.
+    pub(crate) fn of_room(t: &Tabletop) -> Occ {
+        let (w, h) = (t.width(), t.height());
+        let mut map = std::collections::HashMap::new();
+        for (k, b) in t.bodies().iter().enumerate() {
+            for (i, j) in oracle_squares(b.current(), w, h, TOL) {
+                assert!(map.insert((i as i64, j as i64), k + 2).is_none(), "oracle: square ({i}, {j}) claimed twice");
+            }
+        }
+        Occ { w: w as i64, h: h as i64, tab: Vec::new(), sparse: Some(map) }
     }
     pub(crate) fn code(&self, i: i64, j: i64) -> usize {
-        if i < 0 || j < 0 || i >= self.w || j >= self.h {
-            1
-        } else {
-            self.tab[(j * self.w + i) as usize]
+        if i <= 0 || j <= 0 || i >= self.w - 1 || j >= self.h - 1 {
+            if self.sparse.is_some() || i < 0 || j < 0 || i >= self.w || j >= self.h {
+                return 1;
+            }
+        }
+        match &self.sparse {
+            Some(m) => m.get(&(i, j)).copied().unwrap_or(0),
+            None => self.tab[(j * self.w + i) as usize],
         }
     }
 }
@@ -1196,4 +1214,92 @@ fn aligned_worlds_exact_mode_match_oracle() {
         }
     }
     assert!(acts > 800 && hits > acts / 5, "actions {acts}, hits {hits}");
+}
+
+/// Far from the origin on a 4096 x 4096 TABLE (coordinates near 4000, where one unit in the
+/// last place is 1e-12): slides, pushes and turns of random objects near the far corner
+/// against the oracle (the TOL rule must still hold there).
+#[test]
+fn far_from_the_origin_on_a_4096_table() {
+    let mut rng = Rng::new(101);
+    let (w, h) = (4096usize, 4096usize);
+    let mut compared = 0;
+    for case in 0..8 * deep() {
+        // A local random world, shifted to near (4000, 4000).
+        let (_, local) = random_world(&mut rng, 30, 30, 10);
+        // An integer shift keeps the objects' squares disjoint.
+        let shift = P2::new(3970.0, 3960.0 + rng.below(20) as f64);
+        let objects: Vec<ObjectSpec> = local
+            .into_iter()
+            .map(|mut o| {
+                o.polygon = o.polygon.iter().map(|&p| p + shift).collect();
+                o
+            })
+            .collect();
+        let spec0 = utak_tabletop::world::WorldSpec { width: w, height: h, verge: room(w, h), objects: objects.clone(), utak: P2::new(10.5, 10.5), heading: 0.0 };
+        let probe = Tabletop::new(&spec0, Config::default()).unwrap();
+        let occ = Occ::of_room(&probe);
+        // Utak next to a movable object.
+        let mut spot = None;
+        'find: for (k, b) in probe.bodies().iter().enumerate() {
+            if !b.movable {
+                continue;
+            }
+            for (i, j) in b.squares(w) {
+                for (di, dj) in utak_tabletop::actions::NEIGHBOURS {
+                    let (a, c) = (i as i64 + di, j as i64 + dj);
+                    if occ.code(a, c) == 0 {
+                        spot = Some((a, c, k));
+                        break 'find;
+                    }
+                }
+            }
+        }
+        let Some((a, c, _)) = spot else { continue };
+        let p = P2::new(a as f64 + rng.range(0.05, 0.95), c as f64 + rng.range(0.05, 0.95));
+        let spec = utak_tabletop::world::WorldSpec { utak: p, ..spec0 };
+        let mut t = Tabletop::new(&spec, Config::default()).unwrap();
+        for step in 0..30 {
+            let what = format!("far case {case} step {step}");
+            let occ = Occ::of_room(&t);
+            let p = t.utak();
+            let own = (p.x.floor() as i64, p.y.floor() as i64);
+            if t.holding().is_none() {
+                if step % 3 == 0 && t.hold(Grasp::Any).unwrap().response == Response::Ok {
+                    continue;
+                }
+                let d = rng.range(-8.0, 8.0);
+                let dir = random_dir(&mut rng);
+                let u = direction(dir) * d.signum();
+                let hit = point_contact(p, u, d.abs() + 1e-6, own, &|i, j| occ.code(i, j) != 0);
+                let r = t.slide(d, dir).unwrap();
+                assert_achieved(&format!("{what}: slide({d}, {dir}) from {p:?}"), d.abs(), hit, 0.01, r.achieved.abs(), r.response);
+            } else {
+                let k = t.holding().unwrap();
+                if rng.chance(0.5) {
+                    let d = rng.range(-5.0, 5.0);
+                    let dir = random_dir(&mut rng);
+                    let u = direction(dir) * d.signum();
+                    let pt = point_contact(p, u, d.abs() + 1e-6, own, &|i, j| {
+                        let c = occ.code(i, j);
+                        c != 0 && c != k + 2
+                    });
+                    let hit = earlier(body_contact_digital(&t, &occ, k, Motion::Translate(u), d.abs() + 1e-6), pt);
+                    let r = t.pushto(d, dir).unwrap();
+                    assert_achieved(&format!("{what}: pushto({d}, {dir})"), d.abs(), hit, 0.01, r.achieved.abs(), r.response);
+                } else {
+                    let phi = rng.range(-3.0, 3.0);
+                    let hit = body_contact_digital(&t, &occ, k, Motion::Rotate(p, phi >= 0.0), phi.abs());
+                    let r_max = t.bodies()[k].current().iter().map(|&v| (v - p).norm()).fold(0.0, f64::max);
+                    let r = t.turn(phi).unwrap();
+                    assert_achieved(&format!("{what}: turn({phi})"), phi.abs(), hit, 0.01 / r_max, r.achieved.abs(), r.response);
+                }
+                if step % 7 == 0 {
+                    t.letgo();
+                }
+            }
+            compared += 1;
+        }
+    }
+    assert!(compared > 150);
 }

@@ -175,3 +175,37 @@ def test_reprojection_opens_a_gap_narrower_than_a_cell() -> None:
     (names, pts, length, clearance), = fine.passages()
     assert names == ["a", "b"] and 0 < clearance < 0.2
     assert shapely.LineString(pts).distance(material) > 0
+
+
+@pytest.mark.parametrize("rotation", [0.4, -1.1])
+def test_a_rotated_window_finds_the_same_shortest_path(rotation: float) -> None:
+    polys = clutter(5, n=8, size=40.0)
+    bounds = (0.0, 0.0, 40.0, 40.0)
+    # A window turned about the room's centre, big enough to hold the room; outside the room
+    # the (turned) window's corners are free, so walls close the room off as obstacles.
+    walls = {"wall-s": [(-30, -30), (70, -30), (70, 0), (-30, 0)], "wall-n": [(-30, 40), (70, 40), (70, 70), (-30, 70)],
+             "wall-w": [(-30, 0), (0, 0), (0, 40), (-30, 40)], "wall-e": [(40, 0), (70, 0), (70, 40), (40, 40)]}
+    c = np.array([20.0, 20.0])
+    up = np.array([np.sin(rotation), np.cos(rotation)])
+    east = np.array([up[1], -up[0]])
+    origin = c - 30 * east - 30 * up
+    turned = Screen(polys | walls, origin=tuple(origin), width=60, height=60, rotation=rotation, resolution=2.0)
+    material = obstacles(polys, bounds)
+    rng = np.random.default_rng(9)
+    for _ in range(3):
+        s, g = free_point(rng, material, 40), free_point(rng, material, 40)
+        _, exact = visibility_shortest(polys, bounds, s, g)
+        routes = find_path(turned, s, g, k=3)
+        assert routes and routes[0].length <= exact * 1.01 + 1e-9
+        for r in routes:
+            assert not crosses(r.points, material)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(0, 10_000), st.floats(1.0, 5.0))
+def test_shortest_distance_equals_shapely_on_random_shapes(seed: int, resolution: float) -> None:
+    polys = list(clutter(seed, n=2, size=30.0).values())
+    if len(polys) < 2:
+        return
+    gap = utak.shape.shortest_distance(polys[0], polys[1], resolution=resolution)
+    assert abs(gap.distance - shapely.Polygon(polys[0]).distance(shapely.Polygon(polys[1]))) < 1e-9

@@ -72,10 +72,10 @@ def picture(screen: Screen, routes: Sequence[Route] = (), scale: int | None = No
     for name, poly in screen._args[0].items():
         ring = px(np.vstack([poly, poly[:1]]))
         d.line(ring, fill=(60, 60, 60), width=max(1, s // 4))
-    for k, r in reversed(list(enumerate(routes))):
+    for k, route in reversed(list(enumerate(routes))):
         colour = ROUTE_RGB[k % len(ROUTE_RGB)]
-        d.line(px(r.laid), fill=tuple(int(c * 0.5 + 127) for c in colour), width=max(1, s // 3))
-        d.line(px(r.points), fill=colour, width=max(2, s // 2 + (2 if k == 0 else 0)))
+        d.line(px(route.laid), fill=tuple(int(c * 0.5 + 127) for c in colour), width=max(1, s // 3))
+        d.line(px(route.points), fill=colour, width=max(2, s // 2 + (2 if k == 0 else 0)))
     for p, filled in ((start, True), (goal, False)):
         if p is not None:
             (x, y), = px(np.array([p], dtype=float))

@@ -45,9 +45,7 @@ pub struct SkeletalGraph {
 impl SkeletalGraph {
     /// Build from a thinned half-grid.
     pub fn from_half_grid(hg: &HalfGrid, g: &Grid, h: &Heights) -> SkeletalGraph {
-        let set: Vec<u32> = (0..hg.state.len() as u32)
-            .filter(|&x| hg.state[x as usize] & IN != 0)
-            .collect();
+        let set = hg.points_in();
         let group = junction_sets(&set, hg.w);
         let mut node_of = vec![u32::MAX; set.len()];
         let mut gr = SkeletalGraph::default();

@@ -304,10 +304,12 @@ impl HalfGrid {
         }
         let mut fill = start.clone();
         let mut order = vec![0u32; start[nb] as usize];
-        for (x, (&s, &b)) in self.state.iter().zip(&buckets).enumerate() {
-            if s & IN != 0 && s & ANCHOR == 0 {
-                order[fill[b as usize] as usize] = x as u32;
-                fill[b as usize] += 1;
+        for x in self.points_in() {
+            let x = x as usize;
+            if self.state[x] & ANCHOR == 0 {
+                let b = buckets[x] as usize;
+                order[fill[b] as usize] = x as u32;
+                fill[b] += 1;
             }
         }
         drop(buckets);
@@ -403,6 +405,35 @@ impl HalfGrid {
                 queue.push(y as u32);
             }
         }
+    }
+
+    /// The points in the set, ascending. The half-grid is mostly empty after thinning, so it
+    /// is read eight bytes at a time and empty words are skipped.
+    ///
+    /// ```
+    /// let g = utak_skeleton::grid::Grid::from_labels(&[0; 4], 2, 2).unwrap();
+    /// let mut hg = utak_skeleton::ridge::HalfGrid::new(&g);
+    /// hg.state[17] = utak_skeleton::ridge::IN;
+    /// assert_eq!(hg.points_in(), vec![17]);
+    /// ```
+    pub fn points_in(&self) -> Vec<u32> {
+        const ANY: u64 = 0x0101_0101_0101_0101 * IN as u64;
+        let mut out = Vec::new();
+        let chunks = self.state.chunks_exact(8);
+        let tail = chunks.remainder();
+        for (k, c) in chunks.enumerate() {
+            let word = u64::from_le_bytes(c.try_into().expect("chunks of 8"));
+            if word & ANY != 0 {
+                for (i, &s) in c.iter().enumerate() {
+                    if s & IN != 0 {
+                        out.push((8 * k + i) as u32);
+                    }
+                }
+            }
+        }
+        let base = self.state.len() - tail.len();
+        out.extend(tail.iter().enumerate().filter(|(_, &s)| s & IN != 0).map(|(i, _)| (base + i) as u32));
+        out
     }
 
     /// Image coordinates `(x, y)` of half-grid point `x` (cell centres at integers).

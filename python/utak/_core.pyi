@@ -211,7 +211,13 @@ class ShapeScreen:
     def skeleton(self) -> npt.NDArray[np.bool_]: ...
     def quench(self) -> npt.NDArray[np.float64]: ...
     def find_path(
-        self, start: tuple[float, float], goal: tuple[float, float], k: int = 1, radius: float = 0.0, tighten: str = "exact"
+        self,
+        start: tuple[float, float],
+        goal: tuple[float, float],
+        k: int = 1,
+        radius: float = 0.0,
+        tighten: str = "exact",
+        candidates: int = 0,
     ) -> list[ShapeRoute]: ...
     def astar(
         self, start: tuple[float, float], goal: tuple[float, float], heuristic: str = "octile", record: bool = False

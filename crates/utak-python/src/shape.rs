@@ -224,8 +224,9 @@ impl PyScreen {
         Ok(self.planner(py)?.cuts.holes.len())
     }
     /// Skeletal path-finding (V.3).
-    #[pyo3(signature = (start, goal, k=1, radius=0.0, tighten="exact"))]
-    fn find_path(&self, py: Python<'_>, start: (f64, f64), goal: (f64, f64), k: usize, radius: f64, tighten: &str) -> PyResult<Vec<PyRoute>> {
+    #[pyo3(signature = (start, goal, k=1, radius=0.0, tighten="exact", candidates=0))]
+    #[allow(clippy::too_many_arguments)]
+    fn find_path(&self, py: Python<'_>, start: (f64, f64), goal: (f64, f64), k: usize, radius: f64, tighten: &str, candidates: usize) -> PyResult<Vec<PyRoute>> {
         let t = match tighten {
             "exact" => Tighten::Exact,
             "thesis" => Tighten::Thesis,
@@ -233,7 +234,7 @@ impl PyScreen {
             other => return Err(PyValueError::new_err(format!("tighten={other:?}: choose \"exact\", \"thesis\" or \"none\""))),
         };
         let p = self.planner(py)?;
-        let q = Query::new(P2::new(start.0, start.1), P2::new(goal.0, goal.1)).k(k).radius(radius).tighten(t);
+        let q = Query::new(P2::new(start.0, start.1), P2::new(goal.0, goal.1)).k(k).radius(radius).tighten(t).candidates(candidates);
         let routes = py.detach(|| p.find(&q)).map_err(err)?;
         Ok(routes.into_iter().map(|inner| PyRoute { inner }).collect())
     }

@@ -8,7 +8,9 @@
 //! free group is cancellative: `k` better prefixes with one shared suffix would give `k`
 //! better routes), so the first `k` labels to reach the destination are the `k` shortest
 //! skeletal routes of distinct classes. Routes that revisit a skeletal cell (winding round an
-//! obstacle) are skipped, with `k + 2` spare labels per cell to make room for the simple ones. Routes are then tightened ([`crate::rope`]) and
+//! obstacle) are skipped, with `k + 2` spare labels per cell to make room for the simple ones.
+//! The skeleton ranks classes by skeletal length, not by taut length, so `k + 2` classes
+//! (`Query::candidates`) are tightened and the `k` shortest kept. Routes are then tightened ([`crate::rope`]) and
 //! sorted by tightened length.
 //!
 //! A circle of radius `r` (V.4.1.1) may use only cells every point of which is at least `r`
@@ -59,12 +61,16 @@ pub struct Query {
     pub radius: f64,
     /// Tightening method.
     pub tighten: Tighten,
+    /// How many distinct skeletal classes to tighten before keeping the best `k` (0: `k + 2`).
+    /// The skeleton's ranking of classes is not the tightened one, so looking a little
+    /// further finds the true shortest path more often.
+    pub candidates: usize,
 }
 
 impl Query {
     /// One route for a point, tightened exactly.
     pub fn new(start: P2, goal: P2) -> Query {
-        Query { start, goal, k: 1, radius: 0.0, tighten: Tighten::Exact }
+        Query { start, goal, k: 1, radius: 0.0, tighten: Tighten::Exact, candidates: 0 }
     }
     /// Ask for `k` routes.
     pub fn k(mut self, k: usize) -> Query {
@@ -74,6 +80,11 @@ impl Query {
     /// Move a circle of this radius.
     pub fn radius(mut self, r: f64) -> Query {
         self.radius = r;
+        self
+    }
+    /// Tighten this many classes before keeping the best `k` (at least `k`).
+    pub fn candidates(mut self, n: usize) -> Query {
+        self.candidates = n;
         self
     }
     /// Choose the tightening.
@@ -295,7 +306,11 @@ impl Planner {
         let (sn, gn) = (*sc.last().unwrap(), *gc.last().unwrap());
         let cs = self.screen.window.cell_size();
         let clear = |c: usize| self.features.cell_clearance(c) * cs;
-        let paths = self.pathgraph.search(&self.screen, &self.cuts, sn, gn, q.k, r, &clear, 2 * q.k + 2, &self.extras);
+        if q.candidates > 64 {
+            return fault(format!("candidates = {}: ask for at most 64", q.candidates));
+        }
+        let want = if q.candidates == 0 { q.k + 2 } else { q.candidates.max(q.k) };
+        let paths = self.pathgraph.search(&self.screen, &self.cuts, sn, gn, want, r, &clear, 2 * want + 2, &self.extras);
         let mut routes = Vec::new();
         for mid in paths {
             let mut cells: Vec<usize> = sc.clone();
@@ -304,6 +319,10 @@ impl Planner {
             routes.push(self.route(cells, q)?);
         }
         routes.sort_by(|a, b| a.length.total_cmp(&b.length));
+        routes.truncate(q.k);
+        for r in &mut routes {
+            self.finish(r);
+        }
         Ok(routes)
     }
 
@@ -457,10 +476,6 @@ impl Planner {
             (Tighten::Exact, false) => rope::tighten_exact(&laid, &scr.cartesian),
             _ => lay(&runs.iter().map(|r| rope::relax_thesis(r, &cell_ok)).collect::<Vec<_>>()),
         };
-        let mut clearance = f64::INFINITY;
-        for seg in points.windows(2) {
-            clearance = clearance.min(scr.cartesian.segment_distance(seg[0], seg[1]));
-        }
         let xy: Vec<(i64, i64)> = runs.concat();
         let width = xy.iter().map(|&(i, j)| self.skel.quench(scr.index(i as usize, j as usize))).fold(f64::INFINITY, f64::min) * scr.window.cell_size();
         let mut word = Vec::new();
@@ -482,20 +497,27 @@ impl Planner {
                 }
             }
         }
-        let sides = self.sides(&xy);
-        let centres: Vec<P2> = xy.iter().map(|&(i, j)| scr.centre(i, j)).collect();
-        let steps = describe::describe(&sides, &centres, &points, 3, 1.0);
         Ok(Route {
             cells: xy.iter().map(|&(i, j)| (i as usize, j as usize)).collect(),
             skeletal_length: rope::length(&laid),
             laid,
             length: rope::length(&points),
             points,
-            clearance,
+            clearance: f64::NAN,
             width,
             word,
-            steps,
+            steps: Vec::new(),
         })
+    }
+
+    /// Measure and describe a route that is kept: its clearance and its steps.
+    fn finish(&self, r: &mut Route) {
+        let scr = &self.screen;
+        r.clearance = r.points.windows(2).map(|s| scr.cartesian.segment_distance(s[0], s[1])).fold(f64::INFINITY, f64::min);
+        let xy: Vec<(i64, i64)> = r.cells.iter().map(|&(i, j)| (i as i64, j as i64)).collect();
+        let sides = self.sides(&xy);
+        let centres: Vec<P2> = xy.iter().map(|&(i, j)| scr.centre(i, j)).collect();
+        r.steps = describe::describe(&sides, &centres, &r.points, 3, 1.0);
     }
 
     /// The nearest object on the left and on the right of each cell of a chain.

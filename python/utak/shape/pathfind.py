@@ -59,6 +59,7 @@ def find_path(
     k: int = 1,
     radius: float = 0.0,
     tighten: str = "exact",
+    candidates: int | None = None,
 ) -> list[Route]:
     """Find up to ``k`` topologically distinct routes from ``start`` to ``goal``.
 
@@ -76,6 +77,9 @@ def find_path(
     tighten : {"exact", "thesis", "none"}, optional
         Rope-tightening: the taut string on the Cartesian obstacles, the thesis's relaxation
         on the screen, or none. Circle routes are always relaxed on the screen.
+    candidates : int, optional
+        How many distinct classes to tighten before keeping the best ``k`` (default
+        ``k + 2``): the skeleton ranks classes by skeletal length, the result by taut length.
 
     Returns
     -------
@@ -109,8 +113,11 @@ def find_path(
     r = float(radius)
     if tighten not in TIGHTEN:
         raise ValueError(f"tighten: {tighten!r} must be one of {TIGHTEN}")
+    n = 0 if candidates is None else candidates
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or not 0 <= int(n) <= 64:
+        raise ValueError(f"candidates: {candidates!r} must be an integer from 0 to 64")
     out = []
-    for c in screen._core.find_path(s, g, int(k), r, tighten):
+    for c in screen._core.find_path(s, g, int(k), r, tighten, int(n)):
         out.append(
             Route(
                 points=c.points,

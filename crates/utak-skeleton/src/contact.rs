@@ -173,7 +173,7 @@ impl Contacts {
 
     /// One cell of a contact scan: the union over the parents along `ls` (and the cell's
     /// own set when `keep`), with a fast path for the common single shared contact.
-    #[inline]
+    #[inline(always)]
     fn pass(
         &mut self,
         p: usize,

@@ -175,43 +175,48 @@ pub fn coarse(g: &Grid, h: &Heights, cells: &[bool], pts: Option<&RidgePoints>) 
         }
     }
     drop(bucket);
-    let nbrs = |p: usize| [p + 1, p + 1 - pw, p - pw, p - 1 - pw, p - 1, p - 1 + pw, p + pw, p + 1 + pw];
-    let mask = |st: &[u8], p: usize| {
-        nbrs(p).iter().enumerate().fold(0u8, |m, (k, &y)| m | (st[y] & IN) << k)
-    };
     let mut queue: Vec<u32> = Vec::new();
-    let visit = |st: &mut [u8], p: usize, queue: &mut Vec<u32>| {
-        let s = st[p];
-        if s & IN == 0 {
-            return;
-        }
-        st[p] = s | DONE;
-        if !table[mask(st, p) as usize] {
-            return;
-        }
-        st[p] &= !IN;
-        for y in nbrs(p) {
-            let t = st[y];
-            if t & (IN | ANCHOR | DONE | QUEUED) == IN | DONE {
-                st[y] = t | QUEUED;
-                queue.push(y as u32);
-            }
-        }
-    };
     for b in 0..nb {
         for &p in &order[start[b] as usize..start[b + 1] as usize] {
-            visit(&mut st, p as usize, &mut queue);
+            coarse_visit(&mut st, p as usize, pw, &table, &mut queue);
         }
         let mut head = 0;
         while head < queue.len() {
             let p = queue[head] as usize;
             head += 1;
             st[p] &= !QUEUED;
-            visit(&mut st, p, &mut queue);
+            coarse_visit(&mut st, p, pw, &table, &mut queue);
         }
         queue.clear();
     }
     st.iter().map(|&s| s & IN != 0).collect()
+}
+
+/// One step of [`coarse`]: remove cell `p` if it is simple, and queue its neighbours that
+/// were already examined (their neighbourhood changed).
+#[inline(always)]
+fn coarse_visit(st: &mut [u8], p: usize, pw: usize, table: &[bool; 256], queue: &mut Vec<u32>) {
+    let s = st[p];
+    if s & IN == 0 {
+        return;
+    }
+    st[p] = s | DONE;
+    let nb = [p + 1, p + 1 - pw, p - pw, p - 1 - pw, p - 1, p - 1 + pw, p + pw, p + 1 + pw];
+    let mut m = 0u8;
+    for (k, &y) in nb.iter().enumerate() {
+        m |= (st[y] & IN) << k;
+    }
+    if !table[m as usize] {
+        return;
+    }
+    st[p] &= !IN;
+    for y in nb {
+        let t = st[y];
+        if t & (IN | ANCHOR | DONE | QUEUED) == IN | DONE {
+            st[y] = t | QUEUED;
+            queue.push(y as u32);
+        }
+    }
 }
 
 impl HalfGrid {

@@ -162,7 +162,7 @@ impl Heights {
 /// is 50 times smaller than the gap. The float is carried (not recomputed from the exact
 /// coefficients) to keep the conversion off the scan's dependency chain; the stored floats are
 /// recomputed from the coefficients after the scans.
-#[inline]
+#[inline(always)]
 fn relax8(exact: &mut [Exact], value: &mut [f64], p: usize, ls: &[(isize, Exact, f64)]) {
     debug_assert!(ls.len() == 4);
     let at = |off: isize| (p as isize + off) as usize;

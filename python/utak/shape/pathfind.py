@@ -90,9 +90,9 @@ def find_path(
     -----
     Start and goal climb their fall-lines onto the skeleton; the skeleton is searched keeping
     at each cell up to ``k`` labels of distinct homotopy words, so the first ``k`` to reach the
-    goal are the ``k`` shortest skeletal routes of distinct classes. Each is tightened without
-    leaving its class; the best tightened route is the true shortest path whenever its class
-    is among them.
+    goal are the ``k`` shortest skeletal routes of distinct classes. ``candidates`` classes
+    are found this way and each is tightened without leaving its class; the ``k`` shortest
+    are kept, and the best is the true shortest path whenever its class is among them.
 
     References
     ----------

@@ -29,4 +29,16 @@ fn main() {
     let t = std::time::Instant::now();
     let r = p.find(&Query::new(P2::new(20.0, 20.0), P2::new(1000.0, 1000.0)).k(3)).unwrap();
     eprintln!("query {:.4}s, best {:.3}", t.elapsed().as_secs_f64(), r[0].length);
+    for tighten in [utak_shape::pathfind::Tighten::Exact] {
+        let t = std::time::Instant::now();
+        for _ in 0..20 {
+            p.find(&Query::new(P2::new(20.0, 20.0), P2::new(1000.0, 1000.0)).k(1).tighten(tighten)).unwrap();
+        }
+        eprintln!("k=1 {tighten:?}: {:.4}s a query", t.elapsed().as_secs_f64() / 20.0);
+    }
+    let t = std::time::Instant::now();
+    for _ in 0..20 {
+        p.find(&Query::new(P2::new(20.0, 20.0), P2::new(1000.0, 1000.0)).k(1).candidates(1)).unwrap();
+    }
+    eprintln!("k=1, 1 candidate: {:.4}s a query", t.elapsed().as_secs_f64() / 20.0);
 }

@@ -5,7 +5,7 @@
 //! verge, the window's edge). Paths may touch material but never enter its interior; points
 //! within [`EPS`] of a boundary count as on it.
 
-use utak_tabletop::geom::{orient, point_in_ring, point_segment_distance, Aabb, P2};
+use utak_tabletop::geom::{orient, point_in_ring, Aabb, P2};
 
 /// Tolerance of the Cartesian tests, in world units.
 pub const EPS: f64 = 1e-9;
@@ -154,6 +154,15 @@ impl Obstacles {
     pub fn vertices(&self) -> impl Iterator<Item = (usize, P2)> + '_ {
         self.rings.iter().enumerate().flat_map(|(k, r)| r.pts.iter().map(move |&p| (k, p)))
     }
+}
+
+/// Distance from `p` to the closed segment `ab` (by `sqrt`, not the slower `hypot`).
+pub fn point_segment_distance(p: P2, a: P2, b: P2) -> f64 {
+    let ab = b - a;
+    let l2 = ab.dot(ab);
+    let t = if l2 > 0.0 { ((p - a).dot(ab) / l2).clamp(0.0, 1.0) } else { 0.0 };
+    let d = a + ab * t - p;
+    d.dot(d).sqrt()
 }
 
 /// Distance between closed segments `ab` and `cd`.

@@ -20,8 +20,14 @@
 use crate::cartesian::{Obstacles, Ring};
 use utak_tabletop::geom::{orient, P2};
 
+/// Euclidean length by `sqrt` of the dot product (`hypot`'s care for overflow is not needed
+/// at TABLE scale, and it is several times slower).
+fn len(v: P2) -> f64 {
+    v.dot(v).sqrt()
+}
+
 fn polyline_length(p: &[P2]) -> f64 {
-    p.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
+    p.windows(2).map(|w| len(w[1] - w[0])).sum()
 }
 
 /// Pull a collision-free polyline taut among Cartesian obstacles, keeping its homotopy class.
@@ -42,29 +48,39 @@ pub fn tighten_exact(points: &[P2], obs: &Obstacles) -> Vec<P2> {
             p.push(q);
         }
     }
+    // Each pass streams the rope through a stack: the bend (top of stack, next point, the one
+    // after) is relaxed and its taut chain pushed, so a pass costs O(n), not O(n^2) splices.
     for _pass in 0..10_000 {
         let mut changed = false;
-        let mut i = 1;
-        while i + 1 < p.len() {
-            match relax_bend(p[i - 1], p[i], p[i + 1], obs) {
-                None => i += 1,
+        let mut out: Vec<P2> = Vec::with_capacity(p.len());
+        out.push(p[0]);
+        let n = p.len();
+        for i in 1..n {
+            let b = p[i];
+            if i + 1 == n {
+                if out.last() != Some(&b) {
+                    out.push(b);
+                }
+                break;
+            }
+            let a = *out.last().unwrap();
+            if a == b {
+                changed = true;
+                continue;
+            }
+            match relax_bend(a, b, p[i + 1], obs) {
+                None => out.push(b),
                 Some(chain) => {
                     changed = true;
-                    let k = chain.len();
-                    p.splice(i..i + 1, chain);
-                    // Drop repeated points the splice may have made.
-                    let mut m = i.saturating_sub(1);
-                    while m + 1 < p.len() && m <= i + k {
-                        if p[m] == p[m + 1] {
-                            p.remove(m + 1);
-                        } else {
-                            m += 1;
+                    for q in chain {
+                        if out.last() != Some(&q) {
+                            out.push(q);
                         }
                     }
-                    i += k.max(1);
                 }
             }
         }
+        p = out;
         if !changed {
             break;
         }
@@ -80,17 +96,17 @@ pub fn tighten_exact(points: &[P2], obs: &Obstacles) -> Vec<P2> {
 /// already taut.
 fn relax_bend(a: P2, b: P2, c: P2, obs: &Obstacles) -> Option<Vec<P2>> {
     let area = orient(a, b, c);
-    let scale = (b - a).norm().max((c - b).norm()).max(1e-300);
+    let scale = len(b - a).max(len(c - b)).max(1e-300);
     if area.abs() <= 1e-12 * scale * scale {
         return Some(vec![]);
     }
     let s = area.signum();
     let ax = c - a;
-    let len = ax.norm();
-    if len == 0.0 {
+    let ac = len(ax);
+    if ac == 0.0 {
         return Some(vec![]);
     }
-    let ux = ax * (1.0 / len);
+    let ux = ax * (1.0 / ac);
     let uy = P2::new(-ux.y, ux.x) * -s; // towards b
     let local = |q: P2| P2::new((q - a).dot(ux), (q - a).dot(uy));
     let centroid = (a + b + c) * (1.0 / 3.0);
@@ -106,7 +122,7 @@ fn relax_bend(a: P2, b: P2, c: P2, obs: &Obstacles) -> Option<Vec<P2>> {
         let n = r.pts.len();
         for k in 0..n {
             let v = r.pts[k];
-            if (v - a).norm() <= 1e-9 || (v - c).norm() <= 1e-9 || !inside_closed(v) {
+            if (v - a).dot(v - a) <= 1e-18 || (v - c).dot(v - c) <= 1e-18 || !inside_closed(v) {
                 continue;
             }
             if inside_open(v) || enters(r, k, v, centroid, &inside_open) {
@@ -120,17 +136,17 @@ fn relax_bend(a: P2, b: P2, c: P2, obs: &Obstacles) -> Option<Vec<P2>> {
     if cand.is_empty() {
         return Some(vec![]);
     }
-    let mut pts: Vec<(P2, P2)> = vec![(P2::new(0.0, 0.0), a), (P2::new(len, 0.0), c)];
+    let mut pts: Vec<(P2, P2)> = vec![(P2::new(0.0, 0.0), a), (P2::new(ac, 0.0), c)];
     pts.extend(cand);
     let chain = upper_chain(&mut pts, a, c);
     if chain.len() == 1 && chain[0] == b {
         return None;
     }
-    let old = (b - a).norm() + (c - b).norm();
+    let old = len(b - a) + len(c - b);
     let mut new = 0.0;
     let mut prev = a;
     for &q in chain.iter().chain(std::iter::once(&c)) {
-        new += (q - prev).norm();
+        new += len(q - prev);
         prev = q;
     }
     if new >= old - 1e-12 * old {
@@ -146,13 +162,13 @@ fn enters(r: &Ring, k: usize, v: P2, centroid: P2, inside_open: &dyn Fn(P2) -> b
     let delta: f64 = 1e-6;
     for w in [r.pts[(k + n - 1) % n], r.pts[(k + 1) % n]] {
         let d = w - v;
-        let l = d.norm();
+        let l = len(d);
         if l > 0.0 && inside_open(v + d * (delta.min(0.5 * l) / l)) {
             return true;
         }
     }
     let d = centroid - v;
-    let l = d.norm();
+    let l = len(d);
     l > 0.0 && r.in_material(v + d * (delta.min(0.5 * l) / l))
 }
 

@@ -11,7 +11,8 @@ use crate::cartesian::{segment_segment_distance, Obstacles, Ring};
 use crate::distance::FeatureMap;
 use crate::screen::{Screen, Window};
 use crate::{fault, Result};
-use utak_tabletop::geom::{ccw, point_segment_distance, Aabb, P2};
+use crate::cartesian::point_segment_distance;
+use utak_tabletop::geom::{ccw, Aabb, P2};
 
 /// A shortest line between two shapes.
 #[derive(Clone, Copy, Debug, PartialEq)]

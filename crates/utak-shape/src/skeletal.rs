@@ -19,7 +19,8 @@
 use crate::distance::FeatureMap;
 use crate::screen::Screen;
 use std::collections::HashMap;
-use utak_tabletop::geom::{orient, point_segment_distance};
+use crate::cartesian::point_segment_distance;
+use utak_tabletop::geom::orient;
 
 /// A skeleton of the free cells of a screen, as SHAPE uses it.
 pub trait Skeletal: Send + Sync {

@@ -534,9 +534,11 @@ fn achieved(d: f64, t: Option<f64>, back: f64) -> f64 {
 /// Assert that the implementation's achieved amount `got` for intended magnitude `d` is the
 /// oracle's, allowing the contact to move by the hit's tolerance window only.
 fn assert_achieved(what: &str, d: f64, hit: Option<Hit>, back: f64, got: f64, response: Response) {
+    // 1e-9 more either way: a contact within rounding of the intended distance may fall on
+    // either side of it (achieved jumps from d - back to d there).
     let (lo, hi) = match hit {
         None => (d, d),
-        Some(h) => (achieved(d, Some(h.t - h.early), back), achieved(d, Some(h.t + h.late), back)),
+        Some(h) => (achieved(d, Some(h.t - h.early - 1e-9), back), achieved(d, Some(h.t + h.late + 1e-9), back)),
     };
     assert!(
         got >= lo - 1e-9 && got <= hi + 1e-9,

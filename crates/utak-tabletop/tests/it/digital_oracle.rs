@@ -177,7 +177,10 @@ pub(crate) fn oracle_squares(poly: &[P2], w: usize, h: usize, shrink: f64) -> BT
     for j in j0..j1 {
         for i in i0..i1 {
             let (x, y) = (i as f64, j as f64);
-            if clip_area(poly, x + shrink, y + shrink, x + 1.0 - shrink, y + 1.0 - shrink) > AREA_EPS {
+            // Positive clipped area, or a vertex of the clipped remainder clearly inside (a
+            // sliver's tip poking 1e-7 into a square leaves an area of 1e-14 only).
+            let sq = [P2::new(x + shrink, y + shrink), P2::new(x + 1.0 - shrink, y + shrink), P2::new(x + 1.0 - shrink, y + 1.0 - shrink), P2::new(x + shrink, y + 1.0 - shrink)];
+            if clip_area(poly, x + shrink, y + shrink, x + 1.0 - shrink, y + 1.0 - shrink) > AREA_EPS || overlaps_convex(poly, &sq) {
                 out.insert((i, j));
             }
         }
@@ -194,8 +197,16 @@ pub(crate) fn oracle_verge(verge: &[P2], w: usize, h: usize) -> BTreeSet<(usize,
     for j in 0..h {
         for i in 0..w {
             let (x, y) = (i as f64, j as f64);
-            let inside = clip_area(verge, x + s, y + s, x + 1.0 - s, y + 1.0 - s);
-            if full - inside > 1e-12 {
+            let inside_area = clip_area(verge, x + s, y + s, x + 1.0 - s, y + 1.0 - s);
+            // Wholly inside the verge by exact predicates too: the four corners inside, no
+            // verge vertex inside the square, no verge edge crossing its sides (a poke of the
+            // verge 1e-7 into a square removes almost no area).
+            let sq = [P2::new(x + s, y + s), P2::new(x + 1.0 - s, y + s), P2::new(x + 1.0 - s, y + 1.0 - s), P2::new(x + s, y + 1.0 - s)];
+            let n = verge.len();
+            let contained = sq.iter().all(|&c| inside(verge, c))
+                && !verge.iter().any(|&v| v.x > sq[0].x && v.x < sq[2].x && v.y > sq[0].y && v.y < sq[2].y)
+                && !(0..n).any(|k| (0..4).any(|m| cross_properly(verge[k], verge[(k + 1) % n], sq[m], sq[(m + 1) % 4])));
+            if full - inside_area > 1e-12 || !contained {
                 out.insert((i, j));
             }
         }
@@ -615,4 +626,23 @@ pub(crate) fn free_point(rng: &mut Rng, verge: &[P2], objects: &[ObjectSpec], w:
             return P2::new(i as f64 + rng.range(0.05, 0.95), j as f64 + rng.range(0.05, 0.95));
         }
     }
+}
+
+/// A sliver whose tip pokes 2.6e-7 (more than TOL) into the square above claims it, though
+/// the area it covers there is only about 1e-14. (Found by a deep run of the random test,
+/// where the oracle's first, area-only criterion missed it.)
+#[test]
+fn sliver_tip_poking_past_tol_claims_the_square() {
+    let tri = vec![
+        P2::new(11.21716454035366, 14.28699085913687),
+        P2::new(10.854373145554646, 15.00000025869608),
+        P2::new(10.845460528060157, 14.995465366261092),
+    ];
+    let want = BTreeSet::from([(10, 14), (10, 15), (11, 14)]);
+    assert_eq!(impl_squares(&tri, 24, 24), want);
+    assert_eq!(oracle_squares(&tri, 24, 24, TOL), want);
+    // The same tip 1e-10 past the line (less than TOL) claims nothing there.
+    let mut low = tri.clone();
+    low[1].y = 15.0 + 1e-10;
+    assert!(!impl_squares(&low, 24, 24).contains(&(10, 15)));
 }

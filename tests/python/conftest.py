@@ -108,8 +108,16 @@ def squares_of(polygon: Any, w: int, h: int) -> set[tuple[int, int]]:
     ii, jj = np.meshgrid(np.arange(i0, i1), np.arange(j0, j1), indexing="ij")
     ii, jj = ii.ravel(), jj.ravel()
     boxes = shapely.box(ii + TOL, jj + TOL, ii + 1 - TOL, jj + 1 - TOL)
-    area = shapely.area(shapely.intersection(boxes, p))
+    inter = shapely.intersection(boxes, p)
+    area = shapely.area(inter)
     keep = area > AREA_EPS
+    # A sliver's tip poking well past TOL into a square covers almost no area there: count
+    # a square also when a vertex of the intersection lies clearly inside it.
+    for k in np.flatnonzero(~keep & ~shapely.is_empty(inter)):
+        c = shapely.get_coordinates(inter[k])
+        x0, y0 = ii[k] + TOL, jj[k] + TOL
+        depth = np.minimum.reduce([c[:, 0] - x0, x0 + 1 - 2 * TOL - c[:, 0], c[:, 1] - y0, y0 + 1 - 2 * TOL - c[:, 1]])
+        keep[k] = bool(depth.max() > 1e-12)
     return {(int(i), int(j)) for i, j in zip(ii[keep], jj[keep])}
 
 

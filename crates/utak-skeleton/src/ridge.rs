@@ -126,16 +126,17 @@ pub fn coarse(g: &Grid, h: &Heights, cells: &[bool], pts: Option<&RidgePoints>) 
     let mut st = vec![0u8; n];
     let pad = crate::grid::PAD;
     let rows = || (0..g.h).map(|j| (j + pad) * pw + pad).map(|r| r..r + g.w);
+    let mut bucket = vec![0u16; n];
+    let mut counts = vec![0u32; 1 << 16];
+    // One raster pass: a cell's anchor marks come from itself, its west and its north
+    // neighbours, all seen by the time it is counted.
     for r in rows() {
         for p in r {
-            if g.labels[p] == 0 {
-                st[p] = IN | if cells[p] { ANCHOR } else { 0 };
+            if g.labels[p] != 0 {
+                continue;
             }
-        }
-    }
-    if let Some(rp) = pts {
-        for r in rows() {
-            for p in r {
+            st[p] |= IN | if cells[p] { ANCHOR } else { 0 };
+            if let Some(rp) = pts {
                 if rp.east[p] {
                     st[p] |= ANCHOR;
                     st[p + 1] |= ANCHOR;
@@ -145,13 +146,7 @@ pub fn coarse(g: &Grid, h: &Heights, cells: &[bool], pts: Option<&RidgePoints>) 
                     st[p + pw] |= ANCHOR;
                 }
             }
-        }
-    }
-    let mut bucket = vec![0u16; n];
-    let mut counts = vec![0u32; 1 << 16];
-    for r in rows() {
-        for p in r {
-            if st[p] & (IN | ANCHOR) == IN {
+            if st[p] & ANCHOR == 0 {
                 let b = (4.0 * h.value[p]).min(u16::MAX as f64) as u16;
                 bucket[p] = b;
                 counts[b as usize] += 1;

@@ -47,7 +47,7 @@ def run(resolution: float, skeleton: str, n: int, polys: dict) -> dict:
     t = time.perf_counter()
     scr.holes  # builds the planner: distance transform, skeleton, cuts, pathgraph
     build = time.perf_counter() - t
-    res: dict = {"cells": scr.size[0], "skeleton": skeleton, "build": build, "sk1": [], "sk3": [], "astar": [], "exact": []}
+    res: dict = {"cells": scr.size[0], "skeleton": skeleton, "build": build, "sk1": [], "sk3": [], "thesis": [], "astar": [], "exact": []}
     for s, g in qs:
         e = exact_path(scr, s, g)
         assert e is not None
@@ -59,6 +59,8 @@ def run(resolution: float, skeleton: str, n: int, polys: dict) -> dict:
         t3 = time.perf_counter()
         a = astar(scr, s, g)
         ta = time.perf_counter()
+        rt = find_path(scr, s, g, k=1, tighten="thesis")
+        res["thesis"].append((time.perf_counter() - ta, rt[0].length))
         res["sk1"].append((t1 - t, r1[0].length))
         res["sk3"].append((t3 - t1, r3[0].length))
         # A*'s cell path from centre to centre, plus the start and goal offsets.
@@ -71,7 +73,7 @@ def summary(res: dict) -> list[str]:
     rows = []
     n = len(ex)
     a_t = np.array([t for t, _ in res["astar"]])
-    for key, label in (("sk1", "skeleton k=1"), ("sk3", "skeleton k=3")):
+    for key, label in (("sk1", "skeleton k=1"), ("sk3", "skeleton k=3"), ("thesis", "skeleton k=1, thesis's rope")):
         t = np.array([q for q, _ in res[key]])
         ratio = np.array([l for _, l in res[key]]) / ex
         one = (res["build"] + t[0]) / a_t[0]

@@ -36,7 +36,7 @@ use utak_tabletop::geom::P2;
 pub enum Tighten {
     /// Not at all: the rope laid along the skeletal cells.
     None,
-    /// The thesis's relaxation on the screen ([`rope::relax_thesis`]).
+    /// The thesis's relaxation on the screen, pulled straight ([`rope::taut_thesis`]).
     Thesis,
     /// The taut string on the Cartesian obstacles ([`rope::tighten_exact`]).
     Exact,
@@ -474,7 +474,10 @@ impl Planner {
         let points = match (q.tighten, q.radius > 0.0) {
             (Tighten::None, _) => laid.clone(),
             (Tighten::Exact, false) => rope::tighten_exact(&laid, &scr.cartesian),
-            _ => lay(&runs.iter().map(|r| rope::relax_thesis(r, &cell_ok)).collect::<Vec<_>>()),
+            _ => {
+                let cross = |a: (i64, i64), b: (i64, i64)| self.cuts.crossing((a.0 as usize, a.1 as usize), (b.0 as usize, b.1 as usize));
+                lay(&runs.iter().map(|r| rope::taut_thesis(r, &cell_ok, &cross)).collect::<Vec<_>>())
+            }
         };
         let xy: Vec<(i64, i64)> = runs.concat();
         let width = xy.iter().map(|&(i, j)| self.skel.quench(scr.index(i as usize, j as usize))).fold(f64::INFINITY, f64::min) * scr.window.cell_size();

@@ -14,8 +14,10 @@
 //! - [`relax_thesis`], on the screen: the thesis's relaxation. Where the radius of curvature
 //!   (from five neighbouring path points) has a local minimum, move the point one cell towards
 //!   the centre of curvature, keeping its path neighbours, unless an obstacle cell is in the
-//!   way; repeat until nothing moves. The result is a digital rope, as long as the shortest
-//!   8-connected path of its class at best.
+//!   way; repeat until nothing moves. That digital rope is then pulled straight between
+//!   anchor cells ([`taut_thesis`]): segments that pass only allowed cells and cross the holes'
+//!   cuts as the rope did. Its bends are at cell centres next to obstacles, so it is a little
+//!   longer than the Cartesian taut string.
 
 use crate::cartesian::{Obstacles, Ring};
 use utak_tabletop::geom::{orient, P2};
@@ -261,7 +263,12 @@ pub fn relax_thesis(chain: &[(i64, i64)], allowed: &dyn Fn(i64, i64) -> bool) ->
                 let my = (a2.1 + c2.1) as f64 / 2.0 - b.1 as f64;
                 let sg = |v: f64| if v > 0.25 { 1 } else if v < -0.25 { -1 } else { 0 };
                 let nb = (b.0 + sg(mx), b.1 + sg(my));
-                if nb != b && allowed(nb.0, nb.1) && step_ok(a, nb) && step_ok(nb, c) && dist(a, nb) + dist(nb, c) < dist(a, b) + dist(b, c) - 1e-12 {
+                // A move may keep the length (a digital path has many of one length) as long as
+                // the point comes nearer the chord of its neighbours: that bounds the moves.
+                let (old, new) = (dist(a, b) + dist(b, c), dist(a, nb) + dist(nb, c));
+                let mid = ((a.0 + c.0) as f64 / 2.0, (a.1 + c.1) as f64 / 2.0);
+                let off = |p: (i64, i64)| (p.0 as f64 - mid.0).powi(2) + (p.1 as f64 - mid.1).powi(2);
+                if nb != b && allowed(nb.0, nb.1) && step_ok(a, nb) && step_ok(nb, c) && (new < old - 1e-12 || (new <= old + 1e-12 && off(nb) < off(b) - 1e-12)) {
                     p[i] = nb;
                     moved = true;
                     i += 2;
@@ -280,4 +287,106 @@ pub fn relax_thesis(chain: &[(i64, i64)], allowed: &dyn Fn(i64, i64) -> bool) ->
 /// Length of a polyline.
 pub fn length(points: &[P2]) -> f64 {
     polyline_length(points)
+}
+
+/// The cells a straight segment between two cell centres passes through, in order, as an
+/// 8-connected chain (a diagonal step where it crosses a cell corner exactly); `None` if it
+/// enters a cell that is not `allowed` or crosses a corner with neither side allowed.
+fn segment_cells(a: (i64, i64), b: (i64, i64), allowed: &dyn Fn(i64, i64) -> bool) -> Option<Vec<(i64, i64)>> {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (sx, sy) = (dx.signum(), dy.signum());
+    let (nx, ny) = (dx.abs(), dy.abs());
+    let mut out = vec![a];
+    let (mut x, mut y) = a;
+    // Integer DDA: the crossing with the next vertical line is at (2 ix + 1) / (2 nx), with
+    // the next horizontal one at (2 iy + 1) / (2 ny); compare by cross-multiplying.
+    let (mut ix, mut iy) = (0i64, 0i64);
+    while ix < nx || iy < ny {
+        let cmp = (2 * ix + 1) * ny - (2 * iy + 1) * nx;
+        if cmp == 0 {
+            if !allowed(x + sx, y) && !allowed(x, y + sy) {
+                return None;
+            }
+            x += sx;
+            y += sy;
+            ix += 1;
+            iy += 1;
+        } else if cmp < 0 {
+            x += sx;
+            ix += 1;
+        } else {
+            y += sy;
+            iy += 1;
+        }
+        if !allowed(x, y) {
+            return None;
+        }
+        out.push((x, y));
+    }
+    Some(out)
+}
+
+fn reduce(word: &mut Vec<i32>, x: i32) {
+    if word.last() == Some(&-x) {
+        word.pop();
+    } else {
+        word.push(x);
+    }
+}
+
+/// The thesis's rope, pulled straight: [`relax_thesis`], then from each anchor the farthest
+/// later point of the chain whose straight segment passes only allowed cells and crosses the
+/// holes' cuts as the chain between them does (so no obstacle lies between the two: the same
+/// homotopy class). The anchors returned are cell centres joined by straight segments, the
+/// "curve whose second derivative is zero everywhere except where it contacts an obstacle".
+///
+/// ```
+/// use utak_shape::rope::taut_thesis;
+/// // An L-shaped chain in an empty room pulls straight: just its two ends.
+/// let mut chain: Vec<(i64, i64)> = (0..10).map(|i| (i, 0)).collect();
+/// chain.extend((0..10).map(|j| (10, j)));
+/// assert_eq!(taut_thesis(&chain, &|_, _| true, &|_, _| None), vec![(0, 0), (10, 9)]);
+/// ```
+pub fn taut_thesis(
+    chain: &[(i64, i64)],
+    allowed: &dyn Fn(i64, i64) -> bool,
+    crossing: &dyn Fn((i64, i64), (i64, i64)) -> Option<i32>,
+) -> Vec<(i64, i64)> {
+    let p = relax_thesis(chain, allowed);
+    if p.len() <= 2 {
+        return p;
+    }
+    let mut out = vec![p[0]];
+    let mut i = 0;
+    while i + 1 < p.len() {
+        let mut best = i + 1;
+        let mut chain_word: Vec<i32> = Vec::new();
+        if let Some(x) = crossing(p[i], p[i + 1]) {
+            reduce(&mut chain_word, x);
+        }
+        // Every later point for 64 steps, then ever sparser (about 32 tries per doubling of
+        // the reach), so an anchor looks along the whole chain at a cost of O(log n) segments.
+        for j in i + 2..p.len() {
+            if let Some(x) = crossing(p[j - 1], p[j]) {
+                reduce(&mut chain_word, x);
+            }
+            let reach = j - i;
+            if reach > 64 && reach % (reach / 32).max(1) != 0 && j + 1 != p.len() {
+                continue;
+            }
+            let Some(cells) = segment_cells(p[i], p[j], allowed) else { continue };
+            let mut w = Vec::new();
+            for s in cells.windows(2) {
+                if let Some(x) = crossing(s[0], s[1]) {
+                    reduce(&mut w, x);
+                }
+            }
+            if w == chain_word {
+                best = j;
+            }
+        }
+        out.push(p[best]);
+        i = best;
+    }
+    out
 }

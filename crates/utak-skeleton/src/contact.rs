@@ -140,15 +140,6 @@ impl Contacts {
         (h, c)
     }
 
-    /// Build from explicit sets (used by the Euclidean metric), one sorted set per cell.
-    pub(crate) fn from_sets(sets: Vec<Vec<u32>>) -> Contacts {
-        let mut c = Contacts { ct: vec![EMPTY; sets.len()], pool: Vec::new() };
-        for (p, s) in sets.iter().enumerate() {
-            c.store(p, s);
-        }
-        c
-    }
-
     /// Build from per-cell results computed elsewhere (the parallel variant): `single[p]` is
     /// the contact when there is one, `multi` lists the cells with several.
     pub(crate) fn from_parts(single: Vec<u32>, multi: Vec<(usize, Vec<u32>)>) -> Contacts {

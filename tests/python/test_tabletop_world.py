@@ -171,8 +171,9 @@ def test_every_fault_is_refused_naming_object_and_field(case: str, path: str, va
     if who is not None:
         assert repr(who) in str(e) or who in str(e)
     assert field in str(e)
-    # Nothing half-loaded: the input is untouched, and a Tabletop refuses it the same way.
-    assert d.keys() == frozen.keys()
+    # Nothing half-loaded: the input is untouched (compared as JSON: NaN != NaN), and a
+    # Tabletop refuses it the same way.
+    assert json.dumps(d, default=str, sort_keys=True) == json.dumps(frozen, default=str, sort_keys=True)
     with pytest.raises(utak.WorldError):
         utak.Tabletop(d)
 

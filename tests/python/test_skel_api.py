@@ -229,3 +229,23 @@ def test_degenerate_images_work_everywhere(img: np.ndarray) -> None:
 def test_ragged_list_is_a_clear_error() -> None:
     with pytest.raises(ValueError, match="image: cannot be read"):
         utak.skeleton([[0, 1], [1]])
+
+
+def test_left_and_right_follow_the_chain_direction() -> None:
+    """Rows increase northward (SPEC §1): walking east along a corridor, the object on the
+    higher rows is on the left."""
+    img = np.zeros((11, 40), dtype=np.int32)
+    img[:4, :] = 1  # rows 0-3: object 1 (south)
+    img[7:, :] = 2  # rows 7-10: object 2 (north)
+    sk = utak.skeleton(img)
+    pg = sk.pathgraph
+    checked = 0
+    for k in range(len(pg.edges)):
+        pts = sk.graph.pos[pg.chain(k)]
+        if len(pts) < 10 or not np.all(pts[:, 1] == 5.0):
+            continue
+        east = pts[-1, 0] > pts[0, 0]
+        assert (pg.left(k), pg.right(k)) == (((2,), (1,)) if east else ((1,), (2,)))
+        assert pg.inter_object[k]
+        checked += 1
+    assert checked >= 1

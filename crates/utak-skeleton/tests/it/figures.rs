@@ -90,3 +90,47 @@ fn crossing_corridors_make_a_junction() {
         assert_eq!(sk.graph.cycles(), 0);
     }
 }
+
+/// Figure V.7(a), its upper part (the lower room of the figure is not a rectangle and its
+/// outline is not recoverable from the scan): SKEL-1 in a 18x6 room joined to a second room
+/// by a passage 4 cells wide and 3 long. Transcribed from the thesis (`I` obstacle, `*`
+/// skeleton point):
+const FIGURE_V7A_TOP: [&str; 12] = [
+    "IIIIIIIIIIIIIIIIIIII",
+    "I*................*I",
+    "I.*..............*.I",
+    "I..**************..I",
+    "I..**************..I",
+    "I.*..............*.I",
+    "I*......**........*I",
+    "IIIIIII.**.IIIIIIIII",
+    "IIIIIII.**.IIIIIIIII",
+    "IIIIIII.**.IIIIIIIII",
+    "I*......**........*I",
+    "I.*..............*.I",
+];
+
+#[test]
+fn figure_v7a_rooms_and_passage_skel1() {
+    // The two rooms and the passage; the lower room taken as a rectangle 18x9.
+    let (w, h) = (20usize, 20usize);
+    let mut img = vec![1; w * h];
+    for j in 0..h {
+        for i in 0..w {
+            let top = (1..7).contains(&j) && (1..19).contains(&i);
+            let passage = (7..10).contains(&j) && (7..11).contains(&i);
+            let bottom = (10..19).contains(&j) && (1..19).contains(&i);
+            if top || passage || bottom {
+                img[j * w + i] = 0;
+            }
+        }
+    }
+    let sk = Skeleton::compute_labels(&img, w, h, with(Algorithm::Skel1)).unwrap();
+    let r = sk.ridge_cells();
+    for (j, line) in FIGURE_V7A_TOP.iter().enumerate() {
+        for (i, ch) in line.chars().enumerate() {
+            assert_eq!(img[j * w + i] != 0, ch == 'I', "outline at ({i}, {j})");
+            assert_eq!(r[j * w + i], ch == '*', "SKEL-1 point at ({i}, {j})");
+        }
+    }
+}

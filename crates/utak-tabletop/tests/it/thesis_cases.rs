@@ -151,6 +151,15 @@ fn figure_iii_12_canal_trap() {
         let r2 = s.slide(5.0, dir).unwrap();
         assert!(r2.achieved < 1e-9, "direction {dir}: second slide achieved {}", r2.achieved);
     }
+    // The way out: grasp the object again (its squares surround him), push it back 0.25
+    // west so the canal reopens, let go, and slide north up the canal and out.
+    assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok);
+    assert_eq!(t.pushto(0.25, 3.0 * std::f64::consts::FRAC_PI_2).unwrap().response, Response::Ok);
+    assert_eq!(t.object_at(13, 13), None, "the canal is open again");
+    t.letgo();
+    let r = t.slide(12.0, 0.0).unwrap();
+    assert_eq!(r.response, Response::Ok, "up the reopened canal: {r:?}");
+    assert!(t.utak().y > 20.0);
 }
 
 /// The remedy of figure III.13: with `strict_grasp`, a grasp needs the 20 squares nearest

@@ -1018,13 +1018,20 @@ fn long_motions_on_a_large_table_match_oracle() {
             assert_achieved(&format!("large case {case} step {step}: slide({d}, {dir}) from {p:?}"), d.abs(), hit, 0.01, r.achieved.abs(), r.response);
         }
     }
-    // A long stick (r_max 14.5, many turn chunks) in a cluttered room, pushed and turned far.
-    for case in 0..20 * deep() {
-        let (w, h) = (60usize, 60usize);
-        let (verge, mut objects) = random_world(&mut rng, w, h, 25);
+    // A long stick (the 1 x 14 of figure III.11, and a 1 x 60 one: many turn chunks, far
+    // ends sweeping 6 squares per degree) in a cluttered room, pushed and turned far: small
+    // obstacles must never be tunnelled through.
+    for case in 0..24 * deep() {
+        let (len, size) = if case % 3 == 2 { (60.0, 150usize) } else { (14.0, 60usize) };
+        let (w, h) = (size, size);
+        let (verge, mut objects) = random_world(&mut rng, w, h, size * 25 / 60);
         // In general position: no vertex on a grid line (the generic overlap predicate
         // needs that).
-        let stick = place(&shapes::stick(), rng.range(0.0, 6.3), P2::new(rng.range(29.0, 31.0), rng.range(29.0, 31.0)));
+        let c = size as f64 / 2.0;
+        let stick = place(&shapes::rect(1.0, len), rng.range(0.0, 6.3), P2::new(c + rng.range(-1.0, 1.0), c + rng.range(-1.0, 1.0)));
+        if stick.iter().any(|p| p.x < 1.0 || p.y < 1.0 || p.x > w as f64 - 1.0 || p.y > h as f64 - 1.0) {
+            continue;
+        }
         let sq = oracle_squares(&stick, w, h, TOL);
         objects.retain(|o| oracle_squares(&o.polygon, w, h, TOL).iter().all(|s| !sq.contains(s) && !near(s, &sq)));
         let n = objects.len();

@@ -27,6 +27,10 @@ class SkeletalGraph:
         Crests as vertex pairs.
     length : float64 (m,)
         Euclidean length of each crest.
+
+    References
+    ----------
+    Rowat (1979), section V.2.5 "Ridge-following" (crests, junction cells, junction sets).
     """
 
     def __init__(
@@ -48,8 +52,21 @@ class SkeletalGraph:
         return np.bincount(self.edges.ravel(), minlength=len(self.pos))
 
     def to_networkx(self) -> Any:
-        """The graph as ``networkx.Graph``: node attrs 'pos' (x, y), 'quench', 'kind';
-        edge attrs 'length' and 'cells' (the two ridge points it joins, as (x, y))."""
+        """The graph as a networkx graph.
+
+        Returns
+        -------
+        networkx.Graph
+            Node attrs 'pos' (x, y), 'quench', 'kind'; edge attrs 'length' and 'cells' (the
+            two ridge points the crest joins, as (x, y)).
+
+        Examples
+        --------
+        >>> import numpy as np, utak
+        >>> g = utak.skeleton(np.zeros((3, 9), dtype=int)).graph.to_networkx()
+        >>> g.nodes[0]["quench"] > 0
+        True
+        """
         import networkx as nx  # type: ignore[import-untyped]
 
         g = nx.Graph()
@@ -79,6 +96,11 @@ class PathGraph:
         Length of each chain.
     inter_object : bool (e,)
         Edges with objects on both sides and none in common (V.2.7).
+
+    References
+    ----------
+    Rowat (1979), section V.3 "Using the skeleton for path-finding" (the pathgraph, figure
+    V.11) and V.2.7 (inter-object edges).
     """
 
     def __init__(

@@ -93,3 +93,34 @@ fn pruning_removes_digitisation_steps_of_a_rotated_room() {
     assert!(before > 8, "the staircase should grow branches ({before})");
     assert!((4..=6).contains(&after), "{before} ends before, {after} after");
 }
+
+mod shrinking {
+    //! The same property with proptest's own image strategy, so a failure shrinks to a
+    //! small image.
+    use crate::common::cases;
+    use proptest::prelude::*;
+    use utak_skeleton::grid::Connectivity;
+    use utak_skeleton::{Algorithm, Options, Skeleton};
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(cases(300) as u32))]
+        #[test]
+        fn skeletal_graph_has_the_topology_of_the_free_region(
+            w in 1usize..20,
+            h in 1usize..20,
+            density in 0u8..6,
+            cells in prop::collection::vec(0u8..10, 400),
+            conn in prop::sample::select(vec![Connectivity::C8, Connectivity::C16, Connectivity::Euclidean]),
+            alg in prop::sample::select(vec![Algorithm::Skel2, Algorithm::Skel3]),
+        ) {
+            let labels: Vec<i32> = cells[..w * h]
+                .iter()
+                .map(|&c| if c < density { 1 + (c % 3) as i32 } else { 0 })
+                .collect();
+            let o = Options { connectivity: conn, algorithm: alg, parallel: false };
+            let sk = Skeleton::compute_labels(&labels, w, h, o).unwrap();
+            prop_assert_eq!(sk.graph.components(), sk.free_components());
+            prop_assert_eq!(sk.graph.cycles(), sk.holes());
+        }
+    }
+}

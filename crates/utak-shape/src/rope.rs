@@ -334,10 +334,10 @@ fn reduce(word: &mut Vec<i32>, x: i32) {
     }
 }
 
-/// The thesis's rope, pulled straight: [`relax_thesis`], then from each anchor the farthest
-/// later point of the chain whose straight segment passes only allowed cells and crosses the
-/// holes' cuts as the chain between them does (so no obstacle lies between the two: the same
-/// homotopy class). The anchors returned are cell centres joined by straight segments, the
+/// The thesis's rope, pulled straight: [`relax_thesis`], then from each anchor the line of
+/// sight is walked along the chain to the last point whose straight segment passes only
+/// allowed cells and crosses the holes' cuts as the chain between them does (so no obstacle
+/// lies between the two: the same homotopy class), which becomes the next anchor. The anchors returned are cell centres joined by straight segments, the
 /// "curve whose second derivative is zero everywhere except where it contacts an obstacle".
 ///
 /// ```
@@ -374,19 +374,57 @@ pub fn taut_thesis(
             if reach > 64 && reach % (reach / 32).max(1) != 0 && j + 1 != p.len() {
                 continue;
             }
-            let Some(cells) = segment_cells(p[i], p[j], allowed) else { continue };
+            // Walk the line of sight: stop at the first point out of sight (the rope bends
+            // there), never jumping to a later point that a detour makes visible again.
+            let Some(cells) = segment_cells(p[i], p[j], allowed) else { break };
             let mut w = Vec::new();
             for s in cells.windows(2) {
                 if let Some(x) = crossing(s[0], s[1]) {
                     reduce(&mut w, x);
                 }
             }
-            if w == chain_word {
-                best = j;
+            if w != chain_word {
+                break;
             }
+            best = j;
         }
         out.push(p[best]);
         i = best;
+    }
+    // Then as a rope of anchors: drop an anchor while its neighbours see each other with the
+    // same cut crossings as the two segments through it.
+    let word_of = |a: (i64, i64), b: (i64, i64)| -> Option<Vec<i32>> {
+        let cells = segment_cells(a, b, allowed)?;
+        let mut w = Vec::new();
+        for s in cells.windows(2) {
+            if let Some(x) = crossing(s[0], s[1]) {
+                reduce(&mut w, x);
+            }
+        }
+        Some(w)
+    };
+    loop {
+        let mut changed = false;
+        let mut k = 1;
+        while k + 1 < out.len() {
+            let (a, b, c) = (out[k - 1], out[k], out[k + 1]);
+            let (Some(mut w), Some(w2)) = (word_of(a, b), word_of(b, c)) else {
+                k += 1;
+                continue;
+            };
+            for x in w2 {
+                reduce(&mut w, x);
+            }
+            if word_of(a, c).is_some_and(|d| d == w) {
+                out.remove(k);
+                changed = true;
+            } else {
+                k += 1;
+            }
+        }
+        if !changed {
+            break;
+        }
     }
     out
 }

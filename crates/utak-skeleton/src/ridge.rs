@@ -15,6 +15,11 @@
 //! the free region, whatever the ridge points were: the skeletal graph of a connected region
 //! is connected, with one independent cycle per hole. Points kept that are not ridge points
 //! are *connectors*: they show where the ridge points alone would break the topology.
+//!
+//! For speed the removal runs twice: first on the network's cells ([`coarse`], keeping the
+//! ridge cells and both cells of every constructed point), then on the half-grid built over
+//! the band of cells that remains ([`HalfGrid::thin`]). Each pass removes only simple points,
+//! so the guarantee holds for the two together.
 use crate::contact::Contacts;
 use crate::grid::Grid;
 use crate::skel1::Heights;

@@ -12,26 +12,16 @@ Figures go into BENCHMARKS.md, section "UTAK's senses".
 from __future__ import annotations
 
 import argparse
-import statistics
-import time
 
 import numpy as np
 
 import utak
 from utak import _core
 
+from timing import per_call
+
 FIELDS = _core.retinal_fields()
 
-
-def per_call(fn, repeat: int, rounds: int = 5) -> float:
-    """Median over rounds of the mean seconds per call."""
-    times = []
-    for _ in range(rounds):
-        t0 = time.perf_counter()
-        for k in range(repeat):
-            fn(k)
-        times.append((time.perf_counter() - t0) / repeat)
-    return statistics.median(times)
 
 
 def numpy_retina(table: np.ndarray, i: int, j: int) -> np.ndarray:

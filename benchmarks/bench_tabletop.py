@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import statistics
 import time
 
 import shapely
@@ -22,16 +21,8 @@ from shapely.geometry import Polygon, box
 import utak
 from utak import _core
 
+from timing import per_call
 
-def per_call(fn, repeat: int, rounds: int = 5) -> float:
-    """Median over rounds of the mean seconds per call."""
-    times = []
-    for _ in range(rounds):
-        t0 = time.perf_counter()
-        for k in range(repeat):
-            fn(k)
-        times.append((time.perf_counter() - t0) / repeat)
-    return statistics.median(times)
 
 
 def actions(t: utak.Tabletop, repeat: int) -> dict[str, float]:

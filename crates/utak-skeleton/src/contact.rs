@@ -263,6 +263,22 @@ impl Contacts {
         }
     }
 
+    /// The contact of padded cell `p` when it has exactly one.
+    ///
+    /// ```
+    /// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights, contact::Contacts};
+    /// let g = Grid::from_labels(&[0, 0, 0], 1, 3).unwrap();
+    /// let h = Heights::compute(&g, Connectivity::C8);
+    /// let c = Contacts::compute(&g, &h, Connectivity::C8);
+    /// assert_eq!(c.single(g.index(0, 1)), None);        // west and east walls
+    /// assert_eq!(c.single(g.index(0, -1)), Some(g.index(0, -1) as u32)); // an obstacle
+    /// ```
+    #[inline]
+    pub fn single(&self, p: usize) -> Option<u32> {
+        let v = self.ct[p];
+        (v & FLAG == 0).then_some(v)
+    }
+
     /// Number of contacts of padded cell `p`.
     ///
     /// ```

@@ -1,6 +1,6 @@
 //! SKEL-3 (V.2.4): constructed ridge points between HV-adjacent cells whose contact sets are
 //! not neighbourly; the skeleton is these points plus the cells with several contacts.
-use crate::contact::{neighbourly_sets, Contacts};
+use crate::contact::{neighbourly_cells, neighbourly_sets, Contacts};
 use crate::grid::Grid;
 
 /// Constructed ridge points, as two masks over padded cells: `east[p]` marks a point between
@@ -74,12 +74,16 @@ impl RidgePoints {
         let mut east = vec![false; n];
         let mut south = vec![false; n];
         let (h, c) = Contacts::scans(g, conn, |c, p| {
-            let cp = c.get(p);
-            cells[p] = cp.len() > 1;
-            if g.labels[p - 1] == 0 && !neighbourly_sets(c.get(p - 1), cp, pw) {
+            // The common case, one contact on each side, without building slices.
+            let apart = |q: usize| match (c.single(q), c.single(p)) {
+                (Some(a), Some(b)) => !neighbourly_cells(a, b, pw),
+                _ => !neighbourly_sets(c.get(q), c.get(p), pw),
+            };
+            cells[p] = c.count(p) > 1;
+            if g.labels[p - 1] == 0 && apart(p - 1) {
                 east[p - 1] = true;
             }
-            if g.labels[p - pw] == 0 && !neighbourly_sets(c.get(p - pw), cp, pw) {
+            if g.labels[p - pw] == 0 && apart(p - pw) {
                 south[p - pw] = true;
             }
         });

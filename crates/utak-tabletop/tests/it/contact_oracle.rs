@@ -792,6 +792,40 @@ fn focus_contact_is_before_exact_and_near_an_obstacle() {
     assert!(found > 100);
 }
 
+/// A slide in the focus mode halts epsilon before the focus method's contact (negative
+/// distances move backwards), and is never longer than the same slide's point contact with
+/// the Cartesian shapes allows.
+#[test]
+fn focus_mode_slide_is_its_focus_contact_minus_epsilon() {
+    let mut rng = Rng::new(52);
+    for case in 0..300 * deep() {
+        let cfg = Config { mode: Mode::Focus, focus_levels: 2 + rng.below(8) as u32, ..Config::default() };
+        let (w, h) = (14 + rng.below(12), 14 + rng.below(12));
+        let n = 2 + rng.below(6);
+        let (verge, objects) = random_world(&mut rng, w, h, n);
+        let p = free_point(&mut rng, &verge, &objects, w, h);
+        let mut t = build(verge, objects, w, h, p, cfg);
+        for step in 0..5 {
+            let p = t.utak();
+            let d = rng.range(-12.0, 12.0);
+            let dir = random_dir(&mut rng);
+            let u = direction(dir) * d.signum();
+            let f = t.focus_contact(p, u, d.abs(), None);
+            let exact = disk_contact(&t, p, u, d.abs(), 0.0, None);
+            let r = t.slide(d, dir).unwrap();
+            let want = match f {
+                Some(f) => (f - 0.01).max(0.0),
+                None => d.abs(),
+            };
+            assert!((r.achieved.abs() - want).abs() < 1e-12, "case {case} step {step}: slide({d}, {dir}) achieved {}, focus contact {f:?}", r.achieved);
+            assert!(r.achieved == 0.0 || r.achieved.signum() == d.signum());
+            if let Some(e) = exact {
+                assert!(r.achieved.abs() <= e + 1e-9, "case {case} step {step}: slid {} past the shapes' contact {e}", r.achieved);
+            }
+        }
+    }
+}
+
 /// The event oracle itself against plain sampling: where fine sampling first finds an
 /// overlap, the oracle's contact is no later (sampling can only be late), and it is no
 /// earlier than the sampling's last overlap-free instant before it.

@@ -440,3 +440,30 @@ fn object_passing_a_square_corner_to_corner_is_not_stopped() {
     let want = std::f64::consts::SQRT_2 - 0.01;
     assert!((r.achieved - want).abs() < 1e-8, "achieved {}", r.achieved);
 }
+
+/// The focus method (cure 2) from inside an occupied square: in the Cartesian modes Utak may
+/// stand in a square a shape partly covers (here halted 0.01 above the block's top y = 5.5,
+/// inside the block's square row 5). Sliding on toward the block must stop at once, as in
+/// `exact`; it must not start the search at the TABLE's next contact and miss the part of
+/// the shape inside his own square.
+///
+/// ```text
+///   row 6   . . * . .      Utak from (5.5, 6.5) slides S: halts at y = 5.51
+///   row 5   A A A A A      A: fixed [3, 8] x [3, 5.5] (covers half of row 5)
+///   row 4   A A A A A
+/// ```
+#[test]
+fn focus_mode_does_not_slide_into_a_shape_in_his_own_square() {
+    let a = obj("A", 'A', false, &[(3.0, 3.0), (8.0, 3.0), (8.0, 5.5), (3.0, 5.5)]);
+    for mode in [Mode::Exact, Mode::Focus] {
+        let mut t = build(room(14, 14), vec![a.clone()], 14, 14, P2::new(5.5, 6.5), Config { mode, ..Config::default() });
+        let r = t.slide(3.0, std::f64::consts::PI).unwrap();
+        assert_eq!(r.response, Response::Hit);
+        assert_eq!(t.utak_square(), (5, 5), "{}: Utak now stands in the block's square", mode.name());
+        assert!(t.utak().y > 5.5, "{}: above the block", mode.name());
+        let r = t.slide(3.0, std::f64::consts::PI).unwrap();
+        assert_eq!(r.response, Response::Hit, "{}", mode.name());
+        assert!(t.utak().y > 5.5, "{}: slid into the block, now at {:?} ({r:?})", mode.name(), t.utak());
+        assert!(r.achieved < 0.01, "{}: achieved {}", mode.name(), r.achieved);
+    }
+}

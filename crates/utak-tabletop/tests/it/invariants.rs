@@ -165,6 +165,27 @@ fn grasp_candidates(t: &Tabletop, g: Grasp) -> Option<usize> {
     }
 }
 
+/// Utak's point stays inside the verge and outside every shape: he grasps from outside and
+/// moves rigidly with what he holds, and his slides stop at shapes. The one exception is the
+/// digital modes' OVERLAY: his own square never counts, so inside his square he may move
+/// into the polygon of the object whose representation holds that square. In the Cartesian
+/// modes there is no exception (checked for `focus` only when `cartesian_focus`).
+fn assert_utak_outside_shapes(t: &Tabletop, mode: Mode, what: &str, cartesian_focus: bool) {
+    if mode == Mode::Focus && !cartesian_focus {
+        return;
+    }
+    let u = t.utak();
+    assert!(inside(t.verge(), u), "{what}: Utak left the verge: {u:?}");
+    let w = t.width();
+    let (ui, uj) = t.utak_square();
+    for (k, b) in t.bodies().iter().enumerate() {
+        if inside(b.current(), u) {
+            let overlay = !mode.is_cartesian() && b.squares(w).contains(&(ui as usize, uj as usize));
+            assert!(overlay, "{what}: Utak at {u:?} is inside object {k} (square ({ui}, {uj}) not among its squares)");
+        }
+    }
+}
+
 fn world_for(seed: u64, mode: Mode) -> Tabletop {
     let mut rng = Rng::new(seed);
     let (w, h) = (18 + rng.below(10), 18 + rng.below(10));
@@ -213,6 +234,7 @@ fn run(seed: u64, mode: Mode, n: usize, check: bool) -> (u64, [usize; 3]) {
             assert_eq!(r.achieved, 0.0, "{what}: a refused action achieves nothing");
         }
         assert!(r.achieved.abs() <= r.intended.abs(), "{what}: {a:?} achieved more than intended: {r:?}");
+        assert_utak_outside_shapes(&t, mode, &what, mode != Mode::Focus);
         assert!(r.achieved == 0.0 || r.achieved.signum() == r.intended.signum(), "{what}: sign of {r:?}");
         if mode.is_cartesian() {
             if step % 10 == 0 {
@@ -505,4 +527,20 @@ fn same_trace_in_a_fresh_process() {
     // The test harness may print its own text on the same line before ours.
     let child = text.lines().find_map(|l| l.find("TRACE ").map(|k| &l[k..])).unwrap_or_else(|| panic!("child printed no trace:\n{text}"));
     assert_eq!(child, line, "the child process recorded a different trace");
+}
+
+/// In the Cartesian modes Utak never ends inside a shape, whatever square he stands in
+/// (there the TABLE is only the broad phase).
+#[test]
+fn utak_never_inside_a_shape_in_the_cartesian_modes() {
+    // All the exact-mode seeds first, so that a focus failure does not hide them.
+    for (seed, mode) in (0..8u64).map(|s| (s, Mode::Exact)).chain((0..8u64).map(|s| (s, Mode::Focus))) {
+        let mut t = world_for(seed + 3000, mode);
+        let mut rng = Rng::new(seed + 77);
+        for step in 0..3000 {
+            let a = random_action(&mut rng, &t);
+            apply(&mut t, a);
+            assert_utak_outside_shapes(&t, mode, &format!("seed {seed} ({}) step {step}: {a:?}", mode.name()), true);
+        }
+    }
 }

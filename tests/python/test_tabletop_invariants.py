@@ -18,6 +18,7 @@ import pytest
 from conftest import DEEP, PROPERTY, congruence_error, oracle_table, random_world
 from hypothesis import given
 from hypothesis import strategies as st
+from shapely.geometry import Point, Polygon
 
 import utak
 
@@ -67,6 +68,18 @@ def make(seed: int, mode: str) -> utak.Tabletop:
     return utak.Tabletop(random_world(rng, w, h, int(rng.integers(4, 9))), mode=mode)
 
 
+def _assert_utak_outside_shapes(t: utak.Tabletop, mode: str, what: object) -> None:
+    """Utak stays inside the verge and outside every shape; in the digital modes he may be
+    inside the polygon whose representation holds his own square (OVERLAY: his own square
+    never counts), in the Cartesian modes never."""
+    p = Point(t.position)
+    assert Polygon(t.core.verge()).contains(p), what
+    square = t.utak.square
+    for name, o in t.objects.items():
+        if Polygon(o.polygon).contains(p):
+            assert mode in ("digital", "thesis1979") and tuple(square) in {tuple(s) for s in o.squares}, (what, name)
+
+
 def run(seed: int, mode: str, n: int, check: bool = True, table_every: int = 20) -> tuple[list[int], dict[str, int]]:
     t = make(seed, mode)
     rng = np.random.default_rng(seed + 10_000)
@@ -89,6 +102,7 @@ def run(seed: int, mode: str, n: int, check: bool = True, table_every: int = 20)
             t.check_invariants()
             if step % table_every == 0:
                 np.testing.assert_array_equal(t.table, oracle_table(t), err_msg=str(what))
+        _assert_utak_outside_shapes(t, mode, what)
         if step % 10 == 0:
             for name, o in t.objects.items():
                 assert congruence_error(np.asarray(o.base), np.asarray(o.polygon)) < 1e-9, (what, name)

@@ -36,9 +36,11 @@ fn main() {
         }
         eprintln!("k=1 {tighten:?}: {:.4}s a query", t.elapsed().as_secs_f64() / 20.0);
     }
+    let loops: usize = std::env::var("LOOPS").ok().and_then(|v| v.parse().ok()).unwrap_or(20);
     let t = std::time::Instant::now();
-    for _ in 0..20 {
-        p.find(&Query::new(P2::new(20.0, 20.0), P2::new(1000.0, 1000.0)).k(1).candidates(1)).unwrap();
+    for k in 0..loops {
+        let f = (k % 7) as f64 * 100.0;
+        p.find(&Query::new(P2::new(20.0 + f, 20.0), P2::new(1000.0 - f, 1000.0)).k(1)).unwrap();
     }
-    eprintln!("k=1, 1 candidate: {:.4}s a query", t.elapsed().as_secs_f64() / 20.0);
+    eprintln!("k=1, varied queries: {:.4}s a query", t.elapsed().as_secs_f64() / loops as f64);
 }

@@ -541,7 +541,7 @@ impl Planner {
             for &(ci, cj) in &contacts {
                 let v = ((ci - xy[m].0) as f64, (cj - xy[m].1) as f64);
                 let side = d.0 * v.1 - d.1 * v.0;
-                let dist = v.0.hypot(v.1);
+                let dist = (v.0 * v.0 + v.1 * v.1).sqrt();
                 let id = scr.labels_at(ci, cj).first().copied().unwrap_or(VERGE);
                 let slot = if side > 0.0 { &mut left } else if side < 0.0 { &mut right } else { continue };
                 if slot.is_none_or(|s| dist < s.0) {

@@ -20,12 +20,14 @@
 //!   longer than the Cartesian taut string.
 
 use crate::cartesian::{Obstacles, Ring};
-use utak_tabletop::geom::{orient, P2};
+use crate::cartesian::{meets, orient};
+use utak_tabletop::geom::P2;
 
 /// Euclidean length by `sqrt` of the dot product (`hypot`'s care for overflow is not needed
 /// at TABLE scale, and it is several times slower).
+#[inline(always)]
 fn len(v: P2) -> f64 {
-    v.dot(v).sqrt()
+    (v.x * v.x + v.y * v.y).sqrt()
 }
 
 fn polyline_length(p: &[P2]) -> f64 {
@@ -115,16 +117,17 @@ fn relax_bend(a: P2, b: P2, c: P2, obs: &Obstacles) -> Option<Vec<P2>> {
     let tol = 1e-12 * scale;
     let inside_closed = |q: P2| s * orient(a, b, q) >= -tol && s * orient(b, c, q) >= -tol && s * orient(c, a, q) >= -tol;
     let inside_open = |q: P2| s * orient(a, b, q) > tol && s * orient(b, c, q) > tol && s * orient(c, a, q) > tol;
-    let bb = utak_tabletop::geom::Aabb::of(&[a, b, c]);
+    let bb = utak_tabletop::geom::Aabb { x0: a.x.min(b.x).min(c.x), y0: a.y.min(b.y).min(c.y), x1: a.x.max(b.x).max(c.x), y1: a.y.max(b.y).max(c.y) };
     let mut cand: Vec<(P2, P2)> = Vec::new();
     for r in &obs.rings {
-        if !r.outside && !r.bbox.meets(bb) {
+        if !r.outside && !meets(&r.bbox, &bb) {
             continue;
         }
         let n = r.pts.len();
         for k in 0..n {
             let v = r.pts[k];
-            if (v - a).dot(v - a) <= 1e-18 || (v - c).dot(v - c) <= 1e-18 || !inside_closed(v) {
+            let near = |q: P2| (v.x - q.x) * (v.x - q.x) + (v.y - q.y) * (v.y - q.y) <= 1e-18;
+            if near(a) || near(c) || !inside_closed(v) {
                 continue;
             }
             if inside_open(v) || enters(r, k, v, centroid, &inside_open) {

@@ -15,7 +15,9 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import SHAPES, obj, oracle_table, place, random_world, room, squares_of, touching_verge, world_dict
+from hypothesis import given
+from hypothesis import strategies as st
+from conftest import PROPERTY, SHAPES, obj, oracle_table, place, random_world, room, squares_of, touching_verge, world_dict
 
 import utak
 
@@ -286,3 +288,38 @@ def test_unusual_but_valid_polygons_are_accepted(polygon: list[tuple[float, floa
     t = utak.Tabletop(world_dict((14, 14), [obj("P", "A", polygon)], (12.5, 12.5)))
     assert set(t.objects["P"].squares) == squares_of(polygon, 14, 14)
     np.testing.assert_array_equal(t.table, oracle_table(t))
+
+
+# Any JSON-like value in any field: the loader answers a World or a WorldError, never
+# another exception (no TypeError, OverflowError or panic from the core).
+_json_values = st.recursive(
+    st.none()
+    | st.booleans()
+    | st.integers(-(2**70), 2**70)
+    | st.floats(allow_nan=True, allow_infinity=True)
+    | st.text(max_size=4),
+    lambda children: st.lists(children, max_size=4) | st.dictionaries(st.text(max_size=3), children, max_size=3),
+    max_leaves=8,
+)
+_paths = st.sampled_from(
+    [
+        "format", "name", "size", "size.0", "size.1", "verge", "verge.0", "verge.0.1", "objects",
+        "objects.0", "objects.0.name", "objects.0.colour", "objects.0.movable", "objects.0.polygon",
+        "objects.0.polygon.2", "objects.0.polygon.2.0", "objects.1.polygon", "utak", "utak.position",
+        "utak.position.0", "utak.heading", "task", "description",
+    ]
+)
+
+
+@PROPERTY
+@given(path=_paths, value=_json_values)
+def test_any_value_in_any_field_is_a_world_or_a_world_error(path: str, value: Any) -> None:
+    d = base_world()
+    _set(d, path, value)
+    try:
+        w = utak.World.from_dict(d)
+    except utak.WorldError as e:
+        assert e.field and str(e)
+        return
+    # Accepted: it must then also build a Tabletop.
+    utak.Tabletop(w)

@@ -544,3 +544,42 @@ fn utak_never_inside_a_shape_in_the_cartesian_modes() {
         }
     }
 }
+
+/// Extreme arguments: huge, tiny and signed-zero amounts never panic and keep every
+/// invariant; NaN and infinite ones are errors that change nothing.
+#[test]
+fn extreme_arguments_never_panic() {
+    let amounts = [0.0, -0.0, 1e-300, -1e-300, 1e-12, 1e12, -1e12, 1e300, 1e6, -7.5];
+    for seed in 0..8u64 {
+        for mode in [Mode::Digital, Mode::Thesis1979, Mode::Exact, Mode::Focus] {
+            let mut t = match crate::contact_oracle::world_near_object(&mut Rng::new(seed + 40), 20, 20, &Config { mode, ..Config::default() }) {
+                Some(t) => t,
+                None => continue,
+            };
+            for (k, &a) in amounts.iter().enumerate() {
+                let dir = k as f64 * 0.7;
+                let f = t.fingerprint();
+                for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    assert!(t.slide(bad, dir).is_err() && t.slide(1.0, bad).is_err());
+                    assert!(t.pushto(bad, dir).is_err() && t.pushto(1.0, bad).is_err());
+                    assert!(t.turn(bad).is_err());
+                    assert!(t.hold(Grasp::Direction(bad)).is_err());
+                    assert_eq!(t.fingerprint(), f, "an error changed the state");
+                }
+                let r = t.slide(a, dir).unwrap();
+                assert!(r.achieved.abs() <= a.abs() && r.achieved.is_finite());
+                t.hold(Grasp::Any).unwrap();
+                let r = t.pushto(a, dir).unwrap();
+                assert!(r.achieved.abs() <= a.abs() && r.achieved.is_finite());
+                let r = t.turn(a.clamp(-1e7, 1e7)).unwrap();
+                assert!(r.achieved.is_finite());
+                assert!(t.heading().is_finite());
+                if !mode.is_cartesian() {
+                    t.check_invariants().unwrap_or_else(|e| panic!("seed {seed} {} amount {a}: {e}", mode.name()));
+                }
+                assert_congruent(&t, &format!("seed {seed} amount {a}"));
+                t.letgo();
+            }
+        }
+    }
+}

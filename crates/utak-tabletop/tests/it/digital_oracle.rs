@@ -4,8 +4,10 @@
 //! polygon, claimed only when the polygon reaches more than `geom::TOL` inside) is compared
 //! with a brute-force computation that shares nothing with the scanline of `digital.rs`: each
 //! candidate square is shrunk by `TOL`, the polygon is clipped against it (Sutherland-Hodgman;
-//! correct for concave subjects against a convex window) and the square counts when the clipped
-//! area is positive.
+//! correct for concave subjects against a convex window) and the square counts when what is
+//! left has a positive area or a vertex clearly inside (a sliver's tip poking past `TOL`
+//! covers almost no area). The verge's squares are those not wholly inside the verge polygon,
+//! by area and by exact predicates.
 //!
 //! This file also holds the small kit the other oracle modules share (seeded RNG, clipping,
 //! random shapes, exact predicates), so that every module draws from one catalogue.

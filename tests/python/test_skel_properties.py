@@ -57,7 +57,7 @@ def holes_and_components(img: np.ndarray) -> tuple[int, int]:
     return n_obst - 1, n_free
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300, deadline=None, derandomize=True, database=None)
 @given(images(), st.sampled_from([8, 16, "euclidean"]))
 def test_graph_has_the_components_and_holes_of_free_space(img: np.ndarray, conn: object) -> None:
     sk = utak.skeleton(img, connectivity=conn)
@@ -96,7 +96,7 @@ def map_points(k: int, pts: np.ndarray, h: int, w: int) -> np.ndarray:
     return out[np.lexsort((out[:, 1], out[:, 0]))]
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100, deadline=None, derandomize=True, database=None)
 @given(images(14), st.sampled_from([8, 16, "euclidean"]), st.sampled_from(["skel2", "skel3"]))
 def test_heights_and_ridge_points_are_equivariant(img: np.ndarray, conn: object, alg: str) -> None:
     base = utak.skeleton(img, connectivity=conn, algorithm=alg)
@@ -145,14 +145,14 @@ def network_dijkstra(img: np.ndarray, conn: int) -> np.ndarray:
     return d[pad:-pad, pad:-pad]
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=150, deadline=None, derandomize=True, database=None)
 @given(images(), st.sampled_from([8, 16]))
 def test_height_equals_dijkstra_on_the_same_network(img: np.ndarray, conn: int) -> None:
     sk = utak.skeleton(img, connectivity=conn)
     assert np.allclose(sk.height, network_dijkstra(img, conn), atol=1e-9)
 
 
-@settings(max_examples=80, deadline=None)
+@settings(max_examples=80, deadline=None, derandomize=True, database=None)
 @given(images(24), st.sampled_from([8, 16, "euclidean"]), st.sampled_from(["skel1", "skel2", "skel3"]))
 def test_parallel_equals_serial(img: np.ndarray, conn: object, alg: str) -> None:
     if alg == "skel1" and conn == "euclidean":
@@ -167,7 +167,7 @@ def test_parallel_equals_serial(img: np.ndarray, conn: object, alg: str) -> None
 
 
 @pytest.mark.slow
-@settings(max_examples=3000, deadline=None)
+@settings(max_examples=3000, deadline=None, derandomize=True, database=None)
 @given(images(40), st.sampled_from([8, 16, "euclidean"]))
 def test_topology_deep(img: np.ndarray, conn: object) -> None:
     test_graph_has_the_components_and_holes_of_free_space.hypothesis.inner_test(img, conn)  # type: ignore[attr-defined]

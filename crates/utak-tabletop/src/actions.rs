@@ -284,69 +284,106 @@ impl Tabletop {
     /// and again, `focus_levels` times. Cells that meet a shape only grow finer, so the
     /// contact moves forward monotonically and converges to the Cartesian one; a gap
     /// narrower than the last cells stops Utak.
+    ///
+    /// Utak's own cell never counts, at every level (as his own square on the TABLE). When
+    /// it is occupied, the next level looks again inside it, so a shape sharing his square is
+    /// found there; elsewhere a level only searches on from the previous level's contact.
     pub fn focus_contact(&self, p: P2, u: P2, d: f64, skip: Option<usize>) -> Option<f64> {
-        const WIN: usize = 16;
-        let own = crate::digital::square_of(p);
-        let mut t = self.point_contact_digital(p, u, d, Ignore { code: skip.map_or(EMPTY, |k| k as u16 + 2), own })?;
-        let mut grid = vec![false; WIN * WIN];
-        for level in 1..=self.cfg.focus_levels {
-            let cell = 0.5f64.powi(level as i32);
-            let mut found = None;
-            let mut t0 = t;
-            while found.is_none() && t0 <= d {
-                // A window of WIN x WIN cells with the point p(t0) in its middle.
-                let q = p + u * t0;
-                let ox = ((q.x / cell).floor() - (WIN / 2) as f64) * cell;
-                let oy = ((q.y / cell).floor() - (WIN / 2) as f64) * cell;
-                grid.iter_mut().for_each(|g| *g = false);
-                let to_win = |v: P2| P2::new((v.x - ox) / cell, (v.y - oy) / cell);
-                let win = crate::geom::Aabb { x0: ox, y0: oy, x1: ox + WIN as f64 * cell, y1: oy + WIN as f64 * cell };
-                let mut stamp = |ring: &[P2]| {
-                    let local: Vec<P2> = ring.iter().map(|&v| to_win(v)).collect();
-                    digitize(&[&local[..]], WIN, WIN, |i, j| grid[j * WIN + i] = true);
-                };
-                for (m, b) in self.bodies.iter().enumerate() {
-                    if Some(m) != skip && b.aabb().meets(win) {
-                        stamp(b.current());
-                    }
-                }
-                for tri in &self.verge_pieces {
-                    if crate::geom::Aabb::of(tri).meets(win) {
-                        stamp(tri);
-                    }
-                }
-                // Slide through the window's closed cells from p(t0). The window holds every
-                // cell within `reach` of p(t0), so contacts up to there are complete.
-                let lp = to_win(q);
-                let reach = (WIN / 2 - 1) as f64 * cell;
-                let mut best = f64::INFINITY;
-                for j in 0..WIN {
-                    for i in 0..WIN {
-                        if grid[j * WIN + i] {
-                            let bx = [i as f64, j as f64, i as f64 + 1.0, j as f64 + 1.0];
-                            if let Some(s) = crate::contact::point_box(lp, u, bx) {
-                                best = best.min(s * cell);
-                            }
-                        }
-                    }
-                }
-                if best <= reach {
-                    if t0 + best > d {
-                        return None;
-                    }
-                    found = Some(t0 + best);
-                } else if t0 + reach >= d {
-                    return None;
-                } else {
-                    t0 += reach;
+        let own_exit = |cell: f64| {
+            let (i, j) = ((p.x / cell).floor(), (p.y / cell).floor());
+            let mut t = f64::INFINITY;
+            for (pc, uc, lo) in [(p.x, u.x, i * cell), (p.y, u.y, j * cell)] {
+                if uc > 0.0 {
+                    t = t.min((lo + cell - pc) / uc);
+                } else if uc < 0.0 {
+                    t = t.min((lo - pc) / uc);
                 }
             }
-            match found {
-                Some(f) => t = f,
-                None => return None,
+            t
+        };
+        let (mut contact, mut own_occupied) = self.focus_scan(p, u, 0, 0.0, d, skip);
+        for level in 1..=self.cfg.focus_levels {
+            let mut found = None;
+            let mut occupied = false;
+            if own_occupied {
+                let reach = own_exit(0.5f64.powi(level as i32 - 1)).min(d);
+                (found, occupied) = self.focus_scan(p, u, level, 0.0, reach, skip);
+            }
+            if found.is_none() {
+                if let Some(t) = contact {
+                    found = self.focus_scan(p, u, level, t, d, skip).0;
+                }
+            }
+            contact = found;
+            own_occupied = occupied;
+            if contact.is_none() && !own_occupied {
+                return None;
             }
         }
-        Some(t)
+        contact
+    }
+
+    /// One level of the focus method: the first contact along the ray within `[from, to]`
+    /// with the closed cells of side `2^-level` that the shapes (other than `skip`) meet,
+    /// Utak's own cell excepted, scanning 16x16-cell windows; and whether his own cell is
+    /// occupied (when the scan starts at his position).
+    fn focus_scan(&self, p: P2, u: P2, level: u32, from: f64, to: f64, skip: Option<usize>) -> (Option<f64>, bool) {
+        const WIN: usize = 16;
+        let cell = 0.5f64.powi(level as i32);
+        let own = ((p.x / cell).floor(), (p.y / cell).floor());
+        let reach = (WIN / 2 - 1) as f64 * cell;
+        let mut grid = [false; WIN * WIN];
+        let mut own_occupied = false;
+        let mut t0 = from;
+        loop {
+            // A window of WIN x WIN cells with p(t0) in its middle; it holds every cell
+            // within `reach` of p(t0), so contacts up to there are complete.
+            let q = p + u * t0;
+            let (ci, cj) = ((q.x / cell).floor() - (WIN / 2) as f64, (q.y / cell).floor() - (WIN / 2) as f64);
+            let (ox, oy) = (ci * cell, cj * cell);
+            grid.iter_mut().for_each(|g| *g = false);
+            let to_win = |v: P2| P2::new((v.x - ox) / cell, (v.y - oy) / cell);
+            let win = crate::geom::Aabb { x0: ox, y0: oy, x1: ox + WIN as f64 * cell, y1: oy + WIN as f64 * cell };
+            let mut stamp = |ring: &[P2]| {
+                let local: Vec<P2> = ring.iter().map(|&v| to_win(v)).collect();
+                digitize(&[&local[..]], WIN, WIN, |i, j| grid[j * WIN + i] = true);
+            };
+            for (m, b) in self.bodies.iter().enumerate() {
+                if Some(m) != skip && b.aabb().meets(win) {
+                    stamp(b.current());
+                }
+            }
+            for tri in &self.verge_pieces {
+                if crate::geom::Aabb::of(tri).meets(win) {
+                    stamp(tri);
+                }
+            }
+            let lp = to_win(q);
+            let mut best = f64::INFINITY;
+            for j in 0..WIN {
+                for i in 0..WIN {
+                    if !grid[j * WIN + i] {
+                        continue;
+                    }
+                    if (ci + i as f64, cj + j as f64) == own {
+                        own_occupied = true;
+                        continue;
+                    }
+                    let bx = [i as f64, j as f64, i as f64 + 1.0, j as f64 + 1.0];
+                    if let Some(s) = crate::contact::point_box(lp, u, bx) {
+                        best = best.min(s * cell);
+                    }
+                }
+            }
+            if best <= reach {
+                let t = t0 + best;
+                return ((t <= to).then_some(t), own_occupied);
+            }
+            if t0 + reach >= to {
+                return (None, own_occupied);
+            }
+            t0 += reach;
+        }
     }
 
     /// Whether no two digital representations overlap and every object's recorded squares

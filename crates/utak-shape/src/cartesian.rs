@@ -105,7 +105,7 @@ impl Obstacles {
         let sb = Aabb::of(&[a, b]);
         let mut ts: Vec<f64> = Vec::new();
         for r in &self.rings {
-            if !r.outside && !meets(&r.bbox, &sb) {
+            if !r.outside && !r.bbox.meets(sb) {
                 continue;
             }
             ts.clear();
@@ -156,28 +156,7 @@ impl Obstacles {
     }
 }
 
-/// Orientation of `c` relative to the directed line `a -> b` (positive: left). The same as
-/// `utak_tabletop::geom::orient`, kept here so that it inlines in the hot loops.
-#[inline(always)]
-pub fn orient(a: P2, b: P2, c: P2) -> f64 {
-    (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)
-}
-
-/// Whether two closed boxes share a point (inlined, as [`orient`]).
-#[inline(always)]
-pub fn meets(a: &Aabb, b: &Aabb) -> bool {
-    a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1
-}
-
-/// Distance from `p` to the closed segment `ab` (by `sqrt`, not the slower `hypot`).
-#[inline]
-pub fn point_segment_distance(p: P2, a: P2, b: P2) -> f64 {
-    let (abx, aby) = (b.x - a.x, b.y - a.y);
-    let l2 = abx * abx + aby * aby;
-    let t = if l2 > 0.0 { (((p.x - a.x) * abx + (p.y - a.y) * aby) / l2).clamp(0.0, 1.0) } else { 0.0 };
-    let (dx, dy) = (a.x + abx * t - p.x, a.y + aby * t - p.y);
-    (dx * dx + dy * dy).sqrt()
-}
+pub use utak_tabletop::geom::{orient, point_segment_distance};
 
 /// Distance between closed segments `ab` and `cd`.
 pub fn segment_segment_distance(a: P2, b: P2, c: P2, d: P2) -> f64 {

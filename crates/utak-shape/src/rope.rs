@@ -20,7 +20,7 @@
 //!   longer than the Cartesian taut string.
 
 use crate::cartesian::{Obstacles, Ring};
-use crate::cartesian::{meets, orient};
+use crate::cartesian::orient;
 use utak_tabletop::geom::P2;
 
 /// Euclidean length by `sqrt` of the dot product (`hypot`'s care for overflow is not needed
@@ -120,7 +120,7 @@ fn relax_bend(a: P2, b: P2, c: P2, obs: &Obstacles) -> Option<Vec<P2>> {
     let bb = utak_tabletop::geom::Aabb { x0: a.x.min(b.x).min(c.x), y0: a.y.min(b.y).min(c.y), x1: a.x.max(b.x).max(c.x), y1: a.y.max(b.y).max(c.y) };
     let mut cand: Vec<(P2, P2)> = Vec::new();
     for r in &obs.rings {
-        if !r.outside && !meets(&r.bbox, &bb) {
+        if !r.outside && !r.bbox.meets(bb) {
             continue;
         }
         let n = r.pts.len();

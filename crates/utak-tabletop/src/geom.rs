@@ -26,31 +26,38 @@ pub struct P2 {
 
 impl P2 {
     /// A point from its coordinates.
+    #[inline]
     pub const fn new(x: f64, y: f64) -> Self {
         P2 { x, y }
     }
     /// Dot product.
+    #[inline]
     pub fn dot(self, o: P2) -> f64 {
         self.x * o.x + self.y * o.y
     }
     /// The z component of the cross product (positive when `o` is counter-clockwise of `self`).
+    #[inline]
     pub fn cross(self, o: P2) -> f64 {
         self.x * o.y - self.y * o.x
     }
     /// Euclidean length.
+    #[inline]
     pub fn norm(self) -> f64 {
         self.x.hypot(self.y)
     }
     /// Both coordinates finite.
+    #[inline]
     pub fn is_finite(self) -> bool {
         self.x.is_finite() && self.y.is_finite()
     }
     /// This vector turned clockwise by `a` radians (the compass sense of SPEC §1).
+    #[inline]
     pub fn rotated_cw(self, a: f64) -> P2 {
         let (s, c) = a.sin_cos();
         self.rotated_cw_sc(s, c)
     }
     /// Clockwise rotation with a precomputed `(sin a, cos a)`.
+    #[inline]
     pub fn rotated_cw_sc(self, s: f64, c: f64) -> P2 {
         P2::new(self.x * c + self.y * s, -self.x * s + self.y * c)
     }
@@ -58,24 +65,28 @@ impl P2 {
 
 impl Add for P2 {
     type Output = P2;
+    #[inline]
     fn add(self, o: P2) -> P2 {
         P2::new(self.x + o.x, self.y + o.y)
     }
 }
 impl Sub for P2 {
     type Output = P2;
+    #[inline]
     fn sub(self, o: P2) -> P2 {
         P2::new(self.x - o.x, self.y - o.y)
     }
 }
 impl Mul<f64> for P2 {
     type Output = P2;
+    #[inline]
     fn mul(self, k: f64) -> P2 {
         P2::new(self.x * k, self.y * k)
     }
 }
 impl Neg for P2 {
     type Output = P2;
+    #[inline]
     fn neg(self) -> P2 {
         P2::new(-self.x, -self.y)
     }
@@ -122,6 +133,7 @@ pub fn signed_area2(ring: &[P2]) -> f64 {
 }
 
 /// Orientation of `c` relative to the directed line `a -> b`: positive when `c` is to the left.
+#[inline]
 pub fn orient(a: P2, b: P2, c: P2) -> f64 {
     (b - a).cross(c - a)
 }
@@ -215,11 +227,13 @@ pub fn point_in_ring(ring: &[P2], p: P2) -> bool {
 }
 
 /// Distance from `p` to the closed segment `ab`.
+#[inline]
 pub fn point_segment_distance(p: P2, a: P2, b: P2) -> f64 {
     let ab = b - a;
     let l2 = ab.dot(ab);
     let t = if l2 > 0.0 { ((p - a).dot(ab) / l2).clamp(0.0, 1.0) } else { 0.0 };
-    (a + ab * t - p).norm()
+    let d = a + ab * t - p;
+    d.dot(d).sqrt()
 }
 
 /// An axis-aligned box `[x0, x1] x [y0, y1]`.
@@ -239,6 +253,7 @@ impl Aabb {
     /// The empty box (the identity of `union`).
     pub const EMPTY: Aabb = Aabb { x0: f64::INFINITY, y0: f64::INFINITY, x1: f64::NEG_INFINITY, y1: f64::NEG_INFINITY };
     /// The bounding box of some points.
+    #[inline]
     pub fn of(points: &[P2]) -> Aabb {
         let mut b = Aabb::EMPTY;
         for &p in points {
@@ -247,6 +262,7 @@ impl Aabb {
         b
     }
     /// Grow to contain `p`.
+    #[inline]
     pub fn add(&mut self, p: P2) {
         self.x0 = self.x0.min(p.x);
         self.y0 = self.y0.min(p.y);
@@ -254,14 +270,17 @@ impl Aabb {
         self.y1 = self.y1.max(p.y);
     }
     /// The smallest box containing both.
+    #[inline]
     pub fn union(self, o: Aabb) -> Aabb {
         Aabb { x0: self.x0.min(o.x0), y0: self.y0.min(o.y0), x1: self.x1.max(o.x1), y1: self.y1.max(o.y1) }
     }
     /// Whether the closed boxes share a point.
+    #[inline]
     pub fn meets(self, o: Aabb) -> bool {
         self.x0 <= o.x1 && o.x0 <= self.x1 && self.y0 <= o.y1 && o.y0 <= self.y1
     }
     /// This box grown by `m` on every side.
+    #[inline]
     pub fn inflated(self, m: f64) -> Aabb {
         Aabb { x0: self.x0 - m, y0: self.y0 - m, x1: self.x1 + m, y1: self.y1 + m }
     }

@@ -66,7 +66,9 @@ fn random_action(rng: &mut Rng, t: &Tabletop) -> Act {
     } else if x < 0.9 {
         match rng.below(3) {
             0 => Act::Hold(Grasp::Any),
-            1 => Act::Hold(Grasp::Direction(rng.below(8) as f64 * std::f64::consts::FRAC_PI_4)),
+            // A compass direction, or any angle (it picks the neighbour in its 45-degree sector).
+            1 if rng.chance(0.5) => Act::Hold(Grasp::Direction(rng.below(8) as f64 * std::f64::consts::FRAC_PI_4)),
+            1 => Act::Hold(Grasp::Direction(rng.range(-7.0, 7.0))),
             _ => Act::Hold(Grasp::Colour(t.bodies().get(rng.below(t.bodies().len().max(1))).map_or(b'A', |b| b.colour))),
         }
     } else {

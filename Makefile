@@ -1,6 +1,7 @@
 # The two commands a new user needs:
 #   make demo   - install into .venv and run the main job on the built-in default world
 #   make test   - install into .venv and run every test (cargo + pytest)
+#   make bench  - every benchmark, with the peers (OpenCV, skan, edt) installed
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
@@ -27,5 +28,7 @@ test-python: install
 
 test: test-rust test-python
 
-bench: install
-	$(PY) benchmarks/bench_tabletop.py
+bench: $(VENV)/.ready
+	$(VENV)/bin/maturin develop --release -q --extras test,bench
+	cargo bench --workspace
+	for b in benchmarks/bench_*.py; do $(PY) $$b; done

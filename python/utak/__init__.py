@@ -4,10 +4,21 @@ TABLETOP (the world), UTAK (the robot's body and senses), SHAPE (the skeleton pl
 PPA (the perceive-plan-act controller). See the README and ``docs/glossary.md``.
 """
 
+from utak import shape
 from utak._core import ActionResult, RetinalImpression, __version__
-from utak.skel import skeleton, Skeleton
+from utak.skel import Skeleton, skeleton
 from utak.tabletop import Tabletop
 from utak.world import World, WorldError, WorldObject
-from utak import shape
 
-__all__ = ["ActionResult", "RetinalImpression", "Tabletop", "World", "WorldError", "WorldObject", "__version__"]
+__all__ = [
+    "ActionResult",
+    "RetinalImpression",
+    "Skeleton",
+    "Tabletop",
+    "World",
+    "WorldError",
+    "WorldObject",
+    "__version__",
+    "shape",
+    "skeleton",
+]

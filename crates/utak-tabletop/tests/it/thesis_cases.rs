@@ -467,3 +467,34 @@ fn focus_mode_does_not_slide_into_a_shape_in_his_own_square() {
         assert!(r.achieved < 0.01, "{}: achieved {}", mode.name(), r.achieved);
     }
 }
+
+/// Cure 1 of III.3 (mode `exact`): the TABLE is only the broad phase. A triangle covering
+/// just the south-west corner of square (5, 5) occupies that square; a slide east along
+/// y = 5.8 crosses the square's empty part: stopped at x = 5 in `digital`, free in `exact`
+/// (and in `focus`, whose finest cells hug the triangle).
+///
+/// ```text
+///   row 5   * . |\ . . .     Utak at (2.5, 5.8) sliding E; triangle (5,5) (5.3,5) (5,5.3)
+///   row 4   . . . . . .
+/// ```
+#[test]
+fn exact_mode_crosses_the_empty_part_of_an_occupied_square() {
+    let tri = obj("T", 'T', false, &[(5.0, 5.0), (5.3, 5.0), (5.0, 5.3)]);
+    for (mode, ok) in [(Mode::Digital, false), (Mode::Exact, true), (Mode::Focus, true)] {
+        let mut t = build(room(12, 12), vec![tri.clone()], 12, 12, P2::new(2.5, 5.8), Config { mode, ..Config::default() });
+        let r = t.slide(6.0, std::f64::consts::FRAC_PI_2).unwrap();
+        if ok {
+            assert_eq!((r.response, r.achieved), (Response::Ok, 6.0), "{}: {r:?}", mode.name());
+        } else {
+            assert_eq!(r.response, Response::Hit);
+            assert!((r.achieved - (5.0 - 2.5 - 0.01)).abs() < 1e-8, "digital: {r:?}");
+        }
+    }
+    // Lower, along y = 5.1, the exact slide meets the triangle's west side x = 5, less the
+    // disk's radius 0.01.
+    let mut t = build(room(12, 12), vec![tri], 12, 12, P2::new(2.5, 5.1), Config { mode: Mode::Exact, ..Config::default() });
+    let r = t.slide(6.0, std::f64::consts::FRAC_PI_2).unwrap();
+    assert_eq!(r.response, Response::Hit);
+    let want = (5.0 - 0.01) - 2.5 - 0.01;
+    assert!((r.achieved - want).abs() < 1e-9, "exact achieved {}, want {want}", r.achieved);
+}

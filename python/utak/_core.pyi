@@ -192,7 +192,7 @@ class ShapeScreen:
         rotation: float,
         resolution: float,
         verge: npt.NDArray[np.float64] | None = None,
-        skeleton: str = "feature",
+        skeleton: str = "skel3",
         refine: int = 0,
     ) -> ShapeScreen: ...
     @property

@@ -15,13 +15,12 @@ from utak.shape import Screen, find_path
 BOUNDS = (0.0, 0.0, 60.0, 60.0)
 
 
-@pytest.mark.parametrize("skeleton", ["skel3", "feature"])
-def test_best_route_is_the_true_shortest_path_when_its_class_is_found(skeleton: str) -> None:
+def test_best_route_is_the_true_shortest_path_when_its_class_is_found() -> None:
     found = total = 0
     for seed in range(8):
         polys = clutter(seed)
         material = obstacles(polys, BOUNDS)
-        scr = Screen.from_polygons(polys, BOUNDS, resolution=2.0, skeleton=skeleton)
+        scr = Screen.from_polygons(polys, BOUNDS, resolution=2.0)
         rng = np.random.default_rng(100 + seed)
         for _ in range(3):
             s, g = free_point(rng, material, 60), free_point(rng, material, 60)

@@ -67,6 +67,7 @@ def test_pickle_round_trip_gives_the_same_screen_and_routes() -> None:
         ({"resolution": 0}, "resolution"),
         ({"width": -4}, "width"),
         ({"skeleton": "skel9"}, "skeleton"),
+        ({"skeleton": "feature"}, "skel3"),
     ],
 )
 def test_bad_screens_are_refused_naming_the_fault(kwargs: dict, match: str) -> None:

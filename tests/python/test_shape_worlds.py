@@ -13,7 +13,7 @@ import utak
 from utak.shape import Screen, exact_path, find_path
 
 
-def sweep(worlds: list[int], resolutions: list[float], skeletons: list[str], queries: int) -> tuple[int, int]:
+def sweep(worlds: list[int], resolutions: list[float], queries: int) -> tuple[int, int]:
     total = within = 0
     for n in worlds:
         w = utak.World.predefined(n)
@@ -23,35 +23,34 @@ def sweep(worlds: list[int], resolutions: list[float], skeletons: list[str], que
             + [shapely.box(-5, -5, width + 5, height + 5).difference(shapely.Polygon(w.verge))]
         )
         for res in resolutions:
-            for sk in skeletons:
-                scr = Screen.from_world(w, resolution=res, skeleton=sk)
-                rng = np.random.default_rng(n)
-                for _ in range(queries):
-                    p = rng.uniform(0, [width, height], (2, 2))
-                    s, g = (float(p[0, 0]), float(p[0, 1])), (float(p[1, 0]), float(p[1, 1]))
-                    if shapely.Point(s).distance(material) < 0.3 or shapely.Point(g).distance(material) < 0.3:
-                        continue
-                    routes = find_path(scr, s, g, k=3)
-                    exact = exact_path(scr, s, g)
-                    if exact is None:
-                        assert not routes
-                        continue
-                    total += 1
-                    assert routes, f"world {n} at {res}: no route where the exact path exists"
-                    for r in routes:
-                        assert not crosses(r.points, material), f"world {n} at {res} ({sk}): route crosses"
-                        assert r.length >= exact[1] - 1e-7
-                    within += routes[0].length <= exact[1] * 1.01
+            scr = Screen.from_world(w, resolution=res)
+            rng = np.random.default_rng(n)
+            for _ in range(queries):
+                p = rng.uniform(0, [width, height], (2, 2))
+                s, g = (float(p[0, 0]), float(p[0, 1])), (float(p[1, 0]), float(p[1, 1]))
+                if shapely.Point(s).distance(material) < 0.3 or shapely.Point(g).distance(material) < 0.3:
+                    continue
+                routes = find_path(scr, s, g, k=3)
+                exact = exact_path(scr, s, g)
+                if exact is None:
+                    assert not routes
+                    continue
+                total += 1
+                assert routes, f"world {n} at {res}: no route where the exact path exists"
+                for r in routes:
+                    assert not crosses(r.points, material), f"world {n} at {res}: route crosses"
+                    assert r.length >= exact[1] - 1e-7
+                within += routes[0].length <= exact[1] * 1.01
     return total, within
 
 
-def test_every_world_every_resolution_both_skeletons() -> None:
-    total, within = sweep(list(range(9)), [1.0, 2.0, 3.0], ["feature", "skel3"], 15)
+def test_every_world_every_resolution() -> None:
+    total, within = sweep(list(range(9)), [1.0, 2.0, 3.0], 30)
     # Narrow doors closed at coarse resolutions send some routes round: most are still exact.
     assert total > 400 and within >= 0.9 * total
 
 
 @pytest.mark.slow
 def test_every_world_deep() -> None:
-    total, within = sweep(list(range(9)), [1.0, 2.0, 4.0], ["feature", "skel3"], 80)
+    total, within = sweep(list(range(9)), [1.0, 2.0, 4.0], 160)
     assert total > 2000 and within >= 0.9 * total

@@ -35,7 +35,6 @@ fn grid<'py, T: numpy::Element>(py: Python<'py>, v: Vec<T>, w: usize, h: usize) 
 pub struct PyScreen {
     screen: Arc<Screen>,
     planner: OnceLock<Result<Planner, String>>,
-    thesis: bool,
     refine: usize,
 }
 
@@ -46,7 +45,7 @@ impl PyScreen {
             // while this one waits to take it back.
             let _ = py;
             let scr = self.screen.clone();
-            let p = if self.thesis { Planner::thesis(scr).map_err(|e| e.to_string()) } else { Ok(Planner::new(scr)) };
+            let p = Planner::new(scr).map_err(|e| e.to_string());
             p.map(|p| if self.refine > 0 { p.with_passages(self.refine) } else { p })
         });
         p.as_ref().map_err(|e| PyValueError::new_err(e.clone()))
@@ -126,7 +125,7 @@ impl PyRoute {
 impl PyScreen {
     /// Project named polygons (and optionally a verge) through a window.
     #[new]
-    #[pyo3(signature = (names, polygons, origin, width, height, rotation, resolution, verge=None, skeleton="feature", refine=0))]
+    #[pyo3(signature = (names, polygons, origin, width, height, rotation, resolution, verge=None, skeleton="skel3", refine=0))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -144,11 +143,11 @@ impl PyScreen {
         if refine > 101 {
             return Err(PyValueError::new_err(format!("refine={refine}: re-project at most 101 times finer")));
         }
-        let thesis = match skeleton {
-            "skel3" => true,
-            "feature" => false,
-            other => return Err(PyValueError::new_err(format!("skeleton={other:?}: choose \"skel3\" (the thesis's) or \"feature\""))),
-        };
+        // SKEL-3 pruned at bay 4 is the one skeleton; the name is checked so that a script
+        // asking for another (the former stand-in "feature") hears of it.
+        if skeleton != "skel3" {
+            return Err(PyValueError::new_err(format!("skeleton={skeleton:?}: the planner's skeleton is \"skel3\" (the thesis's, pruned)")));
+        }
         if names.len() != polygons.len() {
             return Err(PyValueError::new_err(format!("{} names but {} polygons", names.len(), polygons.len())));
         }
@@ -170,7 +169,7 @@ impl PyScreen {
                 None => Screen::from_polygons(&objs, win),
             })
             .map_err(err)?;
-        Ok(PyScreen { screen: Arc::new(screen), planner: OnceLock::new(), thesis, refine })
+        Ok(PyScreen { screen: Arc::new(screen), planner: OnceLock::new(), refine })
     }
     /// (W, H) in cells.
     #[getter]
@@ -292,10 +291,10 @@ impl PyScreen {
             })
             .collect()
     }
-    /// Which skeleton the planner uses: "skel3" or "feature".
+    /// Which skeleton the planner uses: "skel3".
     #[getter]
     fn skeleton_kind(&self) -> &'static str {
-        if self.thesis { "skel3" } else { "feature" }
+        "skel3"
     }
     /// Cartesian distance from each world point to the nearest obstacle, (n,) float64.
     fn clearance<'py>(&self, py: Python<'py>, pts: PyReadonlyArray2<'_, f64>) -> PyResult<Bound<'py, PyArray1<f64>>> {

@@ -5,7 +5,6 @@ use utak_shape::P2;
 
 fn main() {
     let res: f64 = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(4.0);
-    let thesis = std::env::args().nth(2).is_some_and(|a| a == "skel3");
     let mut objs = Vec::new();
     let mut seed = 1u64;
     let mut rnd = || {
@@ -24,7 +23,7 @@ fn main() {
     let scr = Screen::from_polygons(&objs, Window::bounds(0.0, 0.0, 1024.0, 1024.0, res)).unwrap();
     eprintln!("screen {:.3}s", t.elapsed().as_secs_f64());
     let t = std::time::Instant::now();
-    let p = if thesis { Planner::thesis(scr).unwrap() } else { Planner::new(scr) };
+    let p = Planner::new(scr).unwrap();
     eprintln!("planner {:.3}s, {} vertices, {} chains", t.elapsed().as_secs_f64(), p.pathgraph.vertex.len(), p.pathgraph.chains.len());
     let t = std::time::Instant::now();
     let r = p.find(&Query::new(P2::new(20.0, 20.0), P2::new(1000.0, 1000.0)).k(3)).unwrap();

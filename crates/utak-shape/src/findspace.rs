@@ -27,9 +27,9 @@ pub struct Space {
 /// keeping their first cell in row order.
 ///
 /// ```
-/// use utak_shape::{screen::{Screen, Window}, skeletal::FeatureSkeleton, findspace::maximal_circles};
+/// use utak_shape::{screen::{Screen, Window}, skeletal::ThesisSkeleton, findspace::maximal_circles};
 /// let scr = Screen::from_polygons(&[], Window::bounds(0.0, 0.0, 11.0, 11.0, 1.0)).unwrap();
-/// let sk = FeatureSkeleton::new(&scr, 0.35);
+/// let sk = ThesisSkeleton::new(&scr).unwrap();
 /// let best = maximal_circles(&scr, &sk)[0];
 /// assert_eq!(best.cell, (5, 5));
 /// assert!((best.radius - 5.5).abs() < 1e-9);

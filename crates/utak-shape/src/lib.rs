@@ -15,7 +15,7 @@
 //! use utak_tabletop::geom::P2;
 //! let block = vec![P2::new(4.0, 2.0), P2::new(6.0, 2.0), P2::new(6.0, 8.0), P2::new(4.0, 8.0)];
 //! let scr = Screen::from_polygons(&[("block".into(), block)], Window::bounds(0.0, 0.0, 10.0, 10.0, 1.0)).unwrap();
-//! let planner = Planner::new(scr);
+//! let planner = Planner::new(scr).unwrap();
 //! let routes = planner.find(&Query::new(P2::new(1.5, 5.0), P2::new(8.5, 5.0)).k(2)).unwrap();
 //! assert_eq!(routes.len(), 2);                       // north of the block, and south of it
 //! let taut = 2.0 * 2.5f64.hypot(3.0) + 2.0;           // over two corners of the block

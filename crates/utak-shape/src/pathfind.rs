@@ -25,7 +25,7 @@ use crate::passage::Passage;
 use crate::pathgraph::{Extra, PathGraph};
 use crate::rope;
 use crate::screen::{Screen, VERGE};
-use crate::skeletal::{FeatureSkeleton, Skeletal};
+use crate::skeletal::{Skeletal, ThesisSkeleton};
 use crate::{fault, Result};
 use std::collections::{HashMap, VecDeque};
 use std::sync::Arc;
@@ -146,23 +146,28 @@ pub struct Planner {
 }
 
 impl Planner {
-    /// Prepare a screen with the stand-in skeleton ([`FeatureSkeleton`]).
-    pub fn new(screen: impl Into<Arc<Screen>>) -> Planner {
+    /// Prepare a screen with the thesis's skeleton: SKEL-3, pruned at bay size 4
+    /// ([`ThesisSkeleton`]). The skeleton and the exact distance transform (for clearances)
+    /// with the holes' cuts are computed side by side on two threads; the result does not
+    /// depend on which finishes first.
+    ///
+    /// ```
+    /// use utak_shape::{screen::{Screen, Window}, pathfind::Planner};
+    /// let scr = Screen::from_polygons(&[], Window::bounds(0.0, 0.0, 9.0, 5.0, 1.0)).unwrap();
+    /// let p = Planner::new(scr).unwrap();
+    /// assert!(p.is_node(p.screen.index(4, 2)));
+    /// ```
+    pub fn new(screen: impl Into<Arc<Screen>>) -> Result<Planner> {
         let screen = screen.into();
         let t0 = std::time::Instant::now();
-        let features = FeatureMap::new(&screen.blocked(), screen.width(), screen.height());
-        let t1 = t0.elapsed().as_secs_f64();
-        let sk = FeatureSkeleton::from_features(&screen, features.clone(), 0.35);
+        let (sk, (features, cuts)) = rayon::join(
+            || ThesisSkeleton::new(&screen),
+            || (FeatureMap::new(&screen.blocked(), screen.width(), screen.height()), Cuts::new(&screen)),
+        );
         if std::env::var_os("UTAK_SHAPE_TIMING").is_some() {
-            eprintln!("planner: features {t1:.3}s, skeleton {:.3}s", t0.elapsed().as_secs_f64());
+            eprintln!("planner: skeleton, features and cuts {:.3}s", t0.elapsed().as_secs_f64());
         }
-        Planner::build(screen, features, Box::new(sk))
-    }
-    /// Prepare a screen with the thesis's SKEL-3 skeleton ([`crate::skeletal::ThesisSkeleton`]).
-    pub fn thesis(screen: impl Into<Arc<Screen>>) -> Result<Planner> {
-        let screen = screen.into();
-        let sk = crate::skeletal::ThesisSkeleton::new(&screen)?;
-        Planner::with_skeleton(screen, Box::new(sk))
+        Ok(Planner::build(screen, features, cuts, Box::new(sk?)))
     }
     /// Prepare a screen with any skeleton.
     pub fn with_skeleton(screen: impl Into<Arc<Screen>>, skel: Box<dyn Skeletal>) -> Result<Planner> {
@@ -171,14 +176,10 @@ impl Planner {
             return fault(format!("skeleton is {:?} cells but the screen is {:?}", skel.dims(), (screen.width(), screen.height())));
         }
         let features = FeatureMap::new(&screen.blocked(), screen.width(), screen.height());
-        Ok(Planner::build(screen, features, skel))
-    }
-    fn build(screen: Arc<Screen>, features: FeatureMap, skel: Box<dyn Skeletal>) -> Planner {
-        let tc = std::time::Instant::now();
         let cuts = Cuts::new(&screen);
-        if std::env::var_os("UTAK_SHAPE_TIMING").is_some() {
-            eprintln!("planner: cuts {:.3}s", tc.elapsed().as_secs_f64());
-        }
+        Ok(Planner::build(screen, features, cuts, skel))
+    }
+    fn build(screen: Arc<Screen>, features: FeatureMap, cuts: Cuts, skel: Box<dyn Skeletal>) -> Planner {
         let (w, h) = (screen.width(), screen.height());
         let timing = std::env::var_os("UTAK_SHAPE_TIMING").is_some();
         let t0 = std::time::Instant::now();
@@ -210,8 +211,8 @@ impl Planner {
     /// let b = vec![P2::new(5.7, 0.0), P2::new(9.0, 0.0), P2::new(9.0, 10.0), P2::new(5.7, 10.0)];
     /// let scr = Screen::from_polygons(&[("a".into(), a), ("b".into(), b)], Window::bounds(0.0, -6.0, 11.0, 16.0, 1.0)).unwrap();
     /// let q = Query::new(P2::new(5.5, -4.0), P2::new(5.5, 14.0)).k(3);
-    /// let coarse = Planner::new(scr.clone()).find(&q).unwrap();
-    /// let fine = Planner::new(scr).with_passages(9).find(&q).unwrap();
+    /// let coarse = Planner::new(scr.clone()).unwrap().find(&q).unwrap();
+    /// let fine = Planner::new(scr).unwrap().with_passages(9).find(&q).unwrap();
     /// assert!(coarse[0].length > 20.0);                 // round the blocks
     /// assert!((fine[0].length - 18.0).abs() < 1e-9);    // straight through the gap
     /// ```

@@ -31,10 +31,10 @@ class Screen:
         Cells per world unit.
     verge : (m, 2) array_like, optional
         A bounding polygon: outside it, and on its boundary, is verge.
-    skeleton : {"feature", "skel3"}, optional
-        The skeleton path-finding uses: the contact-discontinuity skeleton of the exact
-        Euclidean feature transform (default: fast, few spurs), or the thesis's SKEL-3
-        (:func:`utak.skeleton`, slower to prepare and with every digitisation branch).
+    skeleton : {"skel3"}, optional
+        The skeleton path-finding uses: the thesis's SKEL-3 on the 8-connected network
+        (:func:`utak.skeleton`) with its superfluous digitisation branches pruned at bay size
+        4 (V.2.7). It is the only one; the name is kept so that scripts can say so.
     refine : int, optional
         Where two objects touch on the screen, re-project a small window ``refine`` times
         finer and let routes through any passage found there (IV.4.5); 0 (default) does not.
@@ -67,7 +67,7 @@ class Screen:
         rotation: float = 0.0,
         resolution: float = 1.0,
         verge: Any = None,
-        skeleton: str = "feature",
+        skeleton: str = "skel3",
         refine: int = 0,
     ) -> None:
         if not isinstance(polygons, Mapping):
@@ -81,8 +81,8 @@ class Screen:
             raise ValueError(f"rotation: {rot} must be a finite number of radians")
         res = positive(resolution, "resolution")
         v = None if verge is None else points(verge, "verge", 3)
-        if skeleton not in ("skel3", "feature"):
-            raise ValueError(f"skeleton: {skeleton!r} must be 'skel3' or 'feature'")
+        if skeleton != "skel3":
+            raise ValueError(f"skeleton: {skeleton!r} must be 'skel3' (the thesis's skeleton, pruned)")
         if isinstance(refine, bool) or not isinstance(refine, (int, np.integer)) or not 0 <= int(refine) <= 101:
             raise ValueError(f"refine: {refine!r} must be an integer from 0 to 101")
         self._core = _core.ShapeScreen(names, polys, (ox, oy), w, h, rot, res, v, skeleton, int(refine))
@@ -95,7 +95,7 @@ class Screen:
         polygons: Mapping[str, Any],
         bounds: tuple[float, float, float, float],
         resolution: float = 1.0,
-        skeleton: str = "feature",
+        skeleton: str = "skel3",
         refine: int = 0,
     ) -> Screen:
         """Project named polygons over the rectangle ``bounds = (x0, y0, x1, y1)``; outside it
@@ -109,7 +109,7 @@ class Screen:
             The window, axis-aligned.
         resolution : float, optional
             Cells per world unit.
-        skeleton : {"feature", "skel3"}, optional
+        skeleton : {"skel3"}, optional
             See :class:`Screen`.
         refine : int, optional
             See :class:`Screen`.
@@ -141,7 +141,7 @@ class Screen:
         world: Any,
         resolution: float = 1.0,
         window: tuple[float, float, float, float, float] | None = None,
-        skeleton: str = "feature",
+        skeleton: str = "skel3",
         refine: int = 0,
     ) -> Screen:
         """Project a world (a :class:`utak.World`, or anything with ``size``, ``verge`` and
@@ -155,7 +155,7 @@ class Screen:
             Cells per TABLE square.
         window : (x0, y0, width, height, rotation), optional
             A window onto part of the world; default the whole TABLE.
-        skeleton : {"feature", "skel3"}, optional
+        skeleton : {"skel3"}, optional
             See :class:`Screen`.
         refine : int, optional
             See :class:`Screen`.
@@ -263,7 +263,7 @@ class Screen:
 
     @property
     def skeleton_kind(self) -> str:
-        """``"skel3"`` or ``"feature"``."""
+        """``"skel3"``: the thesis's skeleton, pruned (V.2.7)."""
         return self._core.skeleton_kind
 
     @property

@@ -21,7 +21,7 @@ fn k_routes_have_distinct_words_and_distinct_taut_paths() {
     for seed in 0..8u64 {
         let objs = clutter(seed, 10, 50.0);
         let scr = screen(&objs, 50.0, 2.0);
-        let planner = Planner::new(scr.clone());
+        let planner = Planner::new(scr.clone()).unwrap();
         let mut rng = Rng(seed + 7);
         let (s, g) = (free_point(&mut rng, &scr, 50.0, 1.0), free_point(&mut rng, &scr, 50.0, 1.0));
         let routes = planner.find(&Query::new(s, g).k(4)).unwrap();
@@ -46,7 +46,7 @@ fn circle_routes_keep_their_clearance() {
     for seed in 0..8u64 {
         let objs = clutter(seed, 8, 50.0);
         let scr = screen(&objs, 50.0, 2.0);
-        let planner = Planner::new(scr.clone());
+        let planner = Planner::new(scr.clone()).unwrap();
         let mut rng = Rng(seed + 99);
         let r = 1.2;
         let mut found = 0;
@@ -71,7 +71,7 @@ fn a_circle_too_big_for_the_only_gap_finds_no_route() {
     let wall = |y0: f64, y1: f64| vec![P2::new(9.0, y0), P2::new(11.0, y0), P2::new(11.0, y1), P2::new(9.0, y1)];
     let objs = vec![("south".to_string(), wall(0.0, 9.0)), ("north".to_string(), wall(11.0, 20.0))];
     let scr = screen(&objs, 20.0, 4.0);
-    let planner = Planner::new(scr.clone());
+    let planner = Planner::new(scr.clone()).unwrap();
     let q = Query::new(P2::new(4.0, 10.0), P2::new(16.0, 10.0));
     assert_eq!(planner.find(&q.clone().radius(0.5)).unwrap().len(), 1);
     assert!(planner.find(&q.radius(1.5)).unwrap().is_empty());

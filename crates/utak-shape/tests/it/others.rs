@@ -3,7 +3,7 @@ use crate::common::*;
 use utak_shape::findspace::maximal_circles;
 use utak_shape::screen::Window;
 use utak_shape::shortest::shortest_distance;
-use utak_shape::skeletal::{FeatureSkeleton, ThesisSkeleton};
+use utak_shape::skeletal::ThesisSkeleton;
 use utak_shape::voronoi::regions;
 use utak_shape::P2;
 
@@ -19,7 +19,7 @@ fn the_largest_maximal_circle_is_the_largest_empty_circle() {
                 best = best.max(scr.cartesian.distance(P2::new(a as f64 * 0.1 + 0.05, b as f64 * 0.1 + 0.05)));
             }
         }
-        for top in [maximal_circles(&scr, &FeatureSkeleton::new(&scr, 0.35))[0], maximal_circles(&scr, &ThesisSkeleton::new(&scr).unwrap())[0]] {
+        for top in [maximal_circles(&scr, &ThesisSkeleton::new(&scr).unwrap())[0], maximal_circles(&scr, &ThesisSkeleton::with_bay(&scr, None).unwrap())[0]] {
             assert!(top.radius <= best + 0.08, "seed {seed}: {} beats brute force {best}", top.radius);
             assert!(top.radius >= best - 1e-6, "seed {seed}: found {} but there is room for {best}", top.radius);
             assert!((scr.cartesian.distance(top.centre) - top.radius).abs() < 1e-12);

@@ -17,8 +17,8 @@ fn gap_narrower_than_a_cell_is_found_by_reprojection() {
     let objs = vec![("a".to_string(), a), ("b".to_string(), b)];
     let scr = utak_shape::screen::Screen::from_polygons(&objs, utak_shape::screen::Window::bounds(0.0, -6.0, 11.0, 16.0, 1.0)).unwrap();
     let q = Query::new(P2::new(5.5, -4.0), P2::new(5.5, 14.0)).k(3);
-    let coarse = Planner::new(scr.clone()).find(&q).unwrap();
-    let planner = Planner::new(scr.clone()).with_passages(9);
+    let coarse = Planner::new(scr.clone()).unwrap().find(&q).unwrap();
+    let planner = Planner::new(scr.clone()).unwrap().with_passages(9);
 
     let fine = planner.find(&q).unwrap();
     for r in &fine {

@@ -3,13 +3,14 @@ use crate::common::*;
 use utak_shape::pathfind::{Planner, Query};
 use utak_shape::visibility::shortest_path;
 
-fn best_of_k_routes(thesis: bool) {
+#[test]
+fn best_of_k_routes_matches_the_exact_shortest_path() {
     let mut hits = 0;
     for seed in 0..12u64 {
         let size = 60.0;
         let objs = clutter(seed, 14, size);
         let scr = screen(&objs, size, 2.0);
-        let planner = if thesis { Planner::thesis(scr.clone()).unwrap() } else { Planner::new(scr.clone()) };
+        let planner = Planner::new(scr.clone()).unwrap();
         let mut rng = Rng(seed + 1000);
         for _ in 0..3 {
             let (s, g) = (free_point(&mut rng, &scr, size, 1.0), free_point(&mut rng, &scr, size, 1.0));
@@ -40,15 +41,6 @@ fn best_of_k_routes(thesis: bool) {
     assert!(hits >= 30, "only {hits} of 36 queries found the exact shortest path's class");
 }
 
-#[test]
-fn best_of_k_routes_matches_the_exact_shortest_path_feature_skeleton() {
-    best_of_k_routes(false);
-}
-
-#[test]
-fn best_of_k_routes_matches_the_exact_shortest_path_thesis_skeleton() {
-    best_of_k_routes(true);
-}
 
 /// A 10 x 10 room with one block: both ways round it are found from corner to corner.
 #[test]
@@ -56,6 +48,6 @@ fn small_room_with_one_block_has_two_routes() {
     use utak_shape::P2;
     let block = vec![P2::new(4.0, 2.0), P2::new(6.0, 2.0), P2::new(6.0, 8.0), P2::new(4.0, 8.0)];
     let scr = screen(&[("ob1".into(), block)], 10.0, 1.0);
-    let routes = Planner::new(scr.clone()).find(&Query::new(P2::new(1.0, 1.0), P2::new(8.0, 8.0)).k(2)).unwrap();
+    let routes = Planner::new(scr.clone()).unwrap().find(&Query::new(P2::new(1.0, 1.0), P2::new(8.0, 8.0)).k(2)).unwrap();
     assert_eq!(routes.len(), 2);
 }

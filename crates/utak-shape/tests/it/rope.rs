@@ -35,7 +35,7 @@ fn thesis_relaxation_shortens_and_stays_free() {
     for seed in 0..6u64 {
         let objs = clutter(seed, 10, 50.0);
         let scr = screen(&objs, 50.0, 1.0);
-        let planner = Planner::new(scr.clone());
+        let planner = Planner::new(scr.clone()).unwrap();
         let mut rng = Rng(seed + 3);
         let (s, g) = (free_point(&mut rng, &scr, 50.0, 1.5), free_point(&mut rng, &scr, 50.0, 1.5));
         let none = planner.find(&Query::new(s, g).tighten(Tighten::None)).unwrap();
@@ -61,7 +61,7 @@ fn zigzag_corridors_tighten_onto_their_corners() {
     let objs = vec![("w1".to_string(), bar(8.0, -1.0, 30.0)), ("w2".to_string(), bar(18.0, 10.0, 41.0)), ("w3".to_string(), bar(28.0, -1.0, 30.0))];
     let scr = screen(&objs, 40.0, 1.0);
     let (s, g) = (P2::new(3.0, 3.0), P2::new(37.0, 37.0));
-    let r = &Planner::new(scr.clone()).find(&Query::new(s, g)).unwrap()[0];
+    let r = &Planner::new(scr.clone()).unwrap().find(&Query::new(s, g)).unwrap()[0];
     let (_, vg) = shortest_path(&scr.cartesian, s, g).unwrap();
     assert!((r.length - vg).abs() < 1e-9, "taut {} vs exact {vg}: {:?}\nlaid {:?}", r.length, r.points, r.laid);
     assert!(r.skeletal_length > r.length + 5.0);

@@ -1,0 +1,50 @@
+//! Phase timings of SKEL-3 and its pruning on the benchmark room (not part of the docs).
+use utak_shape::screen::{Screen, Window};
+use utak_shape::P2;
+use utak_skeleton::{grid::{Grid, Connectivity}, ridge, skel3::RidgePoints, graph::SkeletalGraph, pathgraph::PathGraph};
+
+fn main() {
+    let res: f64 = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(1.0);
+    let mut objs = Vec::new();
+    let mut seed = 1u64;
+    let mut rnd = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for k in 0..30 {
+        let (cx, cy, r) = (60.0 + 900.0 * rnd(), 60.0 + 900.0 * rnd(), 20.0 + 30.0 * rnd());
+        let poly: Vec<P2> = (0..6).map(|m| {
+            let a = std::f64::consts::TAU * (m as f64 + 0.3 * rnd()) / 6.0;
+            P2::new(cx + r * a.cos(), cy + r * a.sin())
+        }).collect();
+        objs.push((format!("ob{k}"), poly));
+    }
+    let scr = Screen::from_polygons(&objs, Window::bounds(0.0, 0.0, 1024.0, 1024.0, res)).unwrap();
+    let (w, h) = (scr.width(), scr.height());
+    let (cells, sets) = scr.label_sets();
+    let t = std::time::Instant::now();
+    let labels: Vec<i32> = cells.iter().map(|&c| if c == 0 { 0 } else { sets[c as usize][0] as i32 + 1 }).collect();
+    let lap = |s: &str, t: &std::time::Instant| eprintln!("{s}: {:.3}s", t.elapsed().as_secs_f64());
+    lap("labels", &t);
+    let grid = Grid::from_labels(&labels, w, h).unwrap();
+    lap("grid", &t);
+    let (hs, cs, r, p) = RidgePoints::scans(&grid, Connectivity::C8);
+    lap("scans", &t);
+    let mut hg = ridge::HalfGrid::new(&grid);
+    let band = ridge::coarse(&grid, &hs, &r, Some(&p));
+    lap("coarse", &t);
+    hg.mark(&grid, &band, &r, Some(&p));
+    hg.thin(&grid, &hs);
+    lap("thin", &t);
+    let graph = SkeletalGraph::from_half_grid(&hg, &grid, &hs);
+    lap("graph", &t);
+    let pg = PathGraph::build(&graph, hg.w, &grid, &cs);
+    lap("pathgraph", &t);
+    let t = std::time::Instant::now();
+    let sk = utak_skeleton::Skeleton::compute_labels(&labels, w, h, utak_skeleton::Options::default()).unwrap();
+    lap("whole", &t);
+    let t = std::time::Instant::now();
+    let (g2, p2) = utak_skeleton::prune::prune(&sk, 4.0);
+    lap("prune", &t);
+    eprintln!("graph {} -> {} vertices, pathgraph {} -> {} edges ({})", sk.graph.len(), g2.len(), pg.edges.len(), p2.edges.len(), p2.vertices.len());
+}

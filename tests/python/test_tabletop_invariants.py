@@ -167,18 +167,25 @@ def test_copy_is_independent_and_replays_identically() -> None:
             assert t.fingerprint() == want, (seed, k)
 
 
-def test_pickle_round_trip_continues_identically() -> None:
-    t = make(11, "digital")
-    rng = np.random.default_rng(11)
-    for _ in range(200):
-        apply(t, random_action(rng, t))
-    u = pickle.loads(pickle.dumps(t))
-    assert u.fingerprint() == t.fingerprint()
-    rng_u = copy.deepcopy(rng)
-    for _ in range(200):
-        apply(t, random_action(rng, t))
-        apply(u, random_action(rng_u, u))
-        assert u.fingerprint() == t.fingerprint()
+@pytest.mark.parametrize("mode", ["digital", "exact"])
+def test_pickle_round_trip_continues_identically(mode: str) -> None:
+    # In the exact mode too: the restored state, TABLE included (shared squares and all),
+    # must be the original's, or its fingerprint, later grasps and retina differ.
+    for seed in (0, 1, 11):
+        t = make(seed, mode)
+        rng = np.random.default_rng(seed)
+        for step in range(400):
+            apply(t, random_action(rng, t))
+            if step % 50 == 49:
+                u = pickle.loads(pickle.dumps(t))
+                np.testing.assert_array_equal(u.table, t.table, err_msg=f"seed {seed} step {step}")
+                assert u.fingerprint() == t.fingerprint(), (seed, step)
+        u = pickle.loads(pickle.dumps(t))
+        rng_u = copy.deepcopy(rng)
+        for _ in range(200):
+            apply(t, random_action(rng, t))
+            apply(u, random_action(rng_u, u))
+            assert u.fingerprint() == t.fingerprint()
 
 
 def test_no_drift_after_many_turns() -> None:

@@ -585,3 +585,31 @@ fn extreme_arguments_never_panic() {
         }
     }
 }
+
+/// In the Cartesian modes the TABLE may hold shared squares (it shows one of the objects),
+/// but every square of every object's digital representation (by the oracle) shows some
+/// object or the verge: the TABLE is the broad phase, and HOLD and the retina read it.
+#[test]
+fn cartesian_table_shows_every_objects_squares() {
+    for (seed, mode) in (0..10u64).map(|s| (s, Mode::Exact)).chain((0..6u64).map(|s| (s, Mode::Focus))) {
+        let mut t = world_for(seed + 4000, mode);
+        let mut rng = Rng::new(seed + 99);
+        let (w, h) = (t.width(), t.height());
+        for step in 0..2000 {
+            let a = random_action(&mut rng, &t);
+            apply(&mut t, a);
+            if step % 5 != 0 {
+                continue;
+            }
+            for (k, b) in t.bodies().iter().enumerate() {
+                for (i, j) in oracle_squares(b.current(), w, h, utak_tabletop::geom::TOL) {
+                    assert!(
+                        t.occupied(i as i64, j as i64),
+                        "seed {seed} ({}) step {step} after {a:?}: square ({i}, {j}) of object {k} shows empty",
+                        mode.name()
+                    );
+                }
+            }
+        }
+    }
+}

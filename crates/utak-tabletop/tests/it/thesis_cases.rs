@@ -498,3 +498,29 @@ fn exact_mode_crosses_the_empty_part_of_an_occupied_square() {
     let want = (5.0 - 0.01) - 2.5 - 0.01;
     assert!((r.achieved - want).abs() < 1e-9, "exact achieved {}, want {want}", r.achieved);
 }
+
+/// In the Cartesian modes digital representations may share squares, but the TABLE must
+/// still show every object's squares (it is the broad phase, what HOLD and the retina read).
+/// A box pushed into a square it then shares with a fixed block, and pushed far away again,
+/// must give the shared square back to the block.
+///
+/// ```text
+///   row 2   G G A *  ->  G G/A *   ->  G G . . . . A *
+///           8 9 10 11    (9,2) shared  (9,2) must show G again
+/// ```
+#[test]
+fn cartesian_modes_give_shared_squares_back() {
+    for mode in [Mode::Exact, Mode::Focus] {
+        let g = obj("G", 'G', false, &[(8.0, 2.0), (9.5, 2.0), (9.5, 3.0), (8.0, 3.0)]);
+        let a = obj("A", 'A', true, &[(10.0, 2.0), (11.0, 2.0), (11.0, 3.0), (10.0, 3.0)]);
+        let mut t = build(room(24, 10), vec![g, a], 24, 10, P2::new(11.5, 2.5), Config { mode, ..Config::default() });
+        assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok);
+        let r = t.pushto(0.49, 3.0 * std::f64::consts::FRAC_PI_2).unwrap();
+        assert_eq!(r.response, Response::Ok, "{}: the gap is 0.5", mode.name());
+        assert!(t.occupied(9, 2));
+        let r = t.pushto(6.0, std::f64::consts::FRAC_PI_2).unwrap();
+        assert_eq!(r.response, Response::Ok);
+        assert_eq!(t.object_at(9, 2), Some(0), "{}: square (9, 2) of G shows {:?}", mode.name(), t.colour_at(9, 2) as char);
+        assert_eq!(t.object_at(8, 2), Some(0));
+    }
+}

@@ -601,8 +601,17 @@ fn cartesian_table_shows_every_objects_squares() {
             if step % 5 != 0 {
                 continue;
             }
-            for (k, b) in t.bodies().iter().enumerate() {
-                for (i, j) in oracle_squares(b.current(), w, h, utak_tabletop::geom::TOL) {
+            let sets: Vec<_> = t.bodies().iter().map(|b| oracle_squares(b.current(), w, h, utak_tabletop::geom::TOL)).collect();
+            // No ghosts: a square showing object k is one of k's squares.
+            for j in 0..h {
+                for i in 0..w {
+                    if let Some(k) = t.object_at(i as i64, j as i64) {
+                        assert!(sets[k].contains(&(i, j)), "seed {seed} ({}) step {step}: square ({i}, {j}) shows object {k}, not on it", mode.name());
+                    }
+                }
+            }
+            for (k, set) in sets.iter().enumerate() {
+                for &(i, j) in set {
                     assert!(
                         t.occupied(i as i64, j as i64),
                         "seed {seed} ({}) step {step} after {a:?}: square ({i}, {j}) of object {k} shows empty",
@@ -613,3 +622,4 @@ fn cartesian_table_shows_every_objects_squares() {
         }
     }
 }
+

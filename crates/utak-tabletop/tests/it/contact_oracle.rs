@@ -759,7 +759,8 @@ fn focus_contact_is_before_exact_and_near_an_obstacle() {
     let mut rng = Rng::new(51);
     let mut found = 0;
     for case in 0..400 * deep() {
-        let levels = 3 + rng.below(6) as u32;
+        // Any depth the bindings accept (up to 30 levels: cells of 2^-30, near TOL).
+        let levels = if rng.chance(0.7) { 3 + rng.below(6) as u32 } else { 1 + rng.below(30) as u32 };
         let cfg = Config { mode: Mode::Focus, focus_levels: levels, ..Config::default() };
         let (w, h) = (14 + rng.below(12), 14 + rng.below(12));
         let n = 2 + rng.below(6);
@@ -1346,3 +1347,4 @@ fn far_from_the_origin_on_a_4096_table() {
     }
     assert!(compared > 150);
 }
+

@@ -112,6 +112,9 @@ impl Contacts {
         conn: Connectivity,
         mut done: impl FnMut(&Contacts, usize),
     ) -> (Heights, Contacts) {
+        if conn == Connectivity::C8 && g.w + g.h < (1 << 15) {
+            return Contacts::scans8(g, done);
+        }
         let n = g.labels.len();
         let mut ct: Vec<u32> = (0..n as u32).collect();
         for p in g.interior() {
@@ -125,19 +128,149 @@ impl Contacts {
         let lo = offsets(g, &lo);
         let mut scratch = Vec::with_capacity(64);
         let mut parents = Vec::with_capacity(16);
-        let h = Heights::compute_with(g, conn, |exact, p| {
+        let (mut h, stale) = Heights::scan(g, conn, |exact, p| {
             c.pass(p, &lo, exact, false, &mut parents, &mut scratch);
         });
         for j in 0..g.h {
             let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
             for p in row..row + g.w {
                 if g.labels[p] == 0 {
+                    if stale {
+                        h.value[p] = h.exact[p].value();
+                    }
                     c.pass(p, &up, &h.exact, true, &mut parents, &mut scratch);
                     done(&c, p);
                 }
             }
         }
         (h, c)
+    }
+
+    /// [`Contacts::scans`] on the 8-connected network for images whose sides add up to less
+    /// than 2^15, with every exact test replaced by a float test that is provably decisive
+    /// there (see `relax8` in `skel1`): two different heights `a + b*sqrt2` below `M` differ
+    /// by at least `1 / (2 M)` (`a^2 - 2 b^2` is a non-zero integer), 7.6e-6 for `M = 2^15`,
+    /// while the floats compared are within 5e-7 of their exact values, so "within
+    /// [`PARENT_TOL`]" is exactly "equal". The parents of a cell along its LOWER links are
+    /// read off the candidates of its own relaxation (its height is final there, and so are
+    /// those of its LOWER neighbours), which spares the contact pass of the backward scan all
+    /// its height reads; the parents along UPPER links come from the final floats. The link
+    /// lengths are constants (even links 1, odd links sqrt2, in both link orders), and the
+    /// order of the cells is that of [`Heights::compute_with`], so the contact pool is built
+    /// in the same order too. Pinned to the exact scans on thousands of images (tests).
+    fn scans8(g: &Grid, mut done: impl FnMut(&Contacts, usize)) -> (Heights, Contacts) {
+        let n = g.labels.len();
+        let pw = g.pw as isize;
+        let mut exact = crate::skel1::zeroed_exact(n);
+        let mut value = vec![0.0f64; n];
+        // Obstacle cells are their own contact; free cells get EMPTY in the first scan.
+        let ct: Vec<u32> = (0..n as u32).collect();
+        let mut c = Contacts { ct, pool: Vec::new() };
+        let up = [-1, -pw - 1, -pw, -pw + 1];
+        let lo = [1, pw + 1, pw, pw - 1];
+        let pad = crate::grid::PAD;
+        let row = |j: usize| (j + pad) * g.pw + pad;
+        let free = |p: usize| g.labels[p] == 0;
+        let mut scratch = Vec::with_capacity(64);
+        let mut parents = Vec::with_capacity(16);
+        // Two rows at once, the second two cells behind the first, as in `Heights::scan`.
+        let mut j = 0;
+        while j < g.h {
+            let (r0, r1, two) = (row(j), row(j + 1), j + 1 < g.h);
+            for k in 0..g.w + 2 {
+                if k < g.w && free(r0 + k) {
+                    c.ct[r0 + k] = EMPTY;
+                    relax8c(&mut exact, &mut value, r0 + k, &up, f64::INFINITY);
+                }
+                if two && k >= 2 && free(r1 + k - 2) {
+                    c.ct[r1 + k - 2] = EMPTY;
+                    relax8c(&mut exact, &mut value, r1 + k - 2, &up, f64::INFINITY);
+                }
+            }
+            j += 2;
+        }
+        let mut j = g.h as isize - 1;
+        while j >= 0 {
+            let (r0, two) = (row(j as usize), j >= 1);
+            let r1 = if two { row(j as usize - 1) } else { 0 };
+            for k in (0..g.w + 2).rev() {
+                if k >= 2 && free(r0 + k - 2) {
+                    let p = r0 + k - 2;
+                    let vp = value[p];
+                    let m = relax8c(&mut exact, &mut value, p, &lo, vp);
+                    c.pass_mask(p, &lo, m, false, &mut parents, &mut scratch);
+                }
+                if two && k < g.w && free(r1 + k) {
+                    let p = r1 + k;
+                    let vp = value[p];
+                    let m = relax8c(&mut exact, &mut value, p, &lo, vp);
+                    c.pass_mask(p, &lo, m, false, &mut parents, &mut scratch);
+                }
+            }
+            j -= 2;
+        }
+        for j in 0..g.h {
+            let r = row(j);
+            for p in r..r + g.w {
+                if !free(p) {
+                    continue;
+                }
+                // The final float (the coefficients' value); the UPPER neighbours have theirs.
+                let vp = exact[p].value();
+                value[p] = vp;
+                let at = |o: isize| (p as isize + o) as usize;
+                let mut m = 0u8;
+                for (k, &o) in up.iter().enumerate() {
+                    let d = value[at(o)] + LINK8[k] - vp;
+                    m |= ((d.abs() < PARENT_TOL) as u8) << k;
+                }
+                c.pass_mask(p, &up, m, true, &mut parents, &mut scratch);
+                done(&c, p);
+            }
+        }
+        (Heights { exact, value }, c)
+    }
+
+    /// [`Contacts::pass`] with the parents given as a mask over the links `offs`.
+    #[inline(always)]
+    fn pass_mask(
+        &mut self,
+        p: usize,
+        offs: &[isize; 4],
+        mask: u8,
+        keep: bool,
+        parents: &mut Vec<usize>,
+        scratch: &mut Vec<u32>,
+    ) {
+        let at = |o: isize| (p as isize + o) as usize;
+        let mut first = if keep { self.ct[p] } else { EMPTY };
+        let mut simple = first == EMPTY || first & FLAG == 0;
+        if simple {
+            for (k, &o) in offs.iter().enumerate() {
+                if mask >> k & 1 != 0 {
+                    let v = self.ct[at(o)];
+                    if v == EMPTY {
+                        continue;
+                    }
+                    if v & FLAG != 0 || (first != EMPTY && v != first) {
+                        simple = false;
+                        break;
+                    }
+                    first = v;
+                }
+            }
+        }
+        if simple {
+            self.ct[p] = first;
+            return;
+        }
+        parents.clear();
+        for (k, &o) in offs.iter().enumerate() {
+            if mask >> k & 1 != 0 {
+                parents.push(at(o));
+            }
+        }
+        self.union_into(p, parents, keep, scratch);
     }
 
     /// Build from per-cell results computed elsewhere (the parallel variant): `single[p]` is
@@ -322,4 +455,56 @@ pub fn neighbourly_cells(a: u32, b: u32, pw: usize) -> bool {
 /// ```
 pub fn neighbourly_sets(a: &[u32], b: &[u32], pw: usize) -> bool {
     a.iter().any(|&x| b.iter().any(|&y| neighbourly_cells(x, y, pw)))
+}
+
+/// Lengths of the 8-connected links in the order of `UPPER8` and `LOWER8` (HV, diagonal,
+/// HV, diagonal).
+const LINK8: [f64; 4] = [1.0, crate::arith::SQRT2, 1.0, crate::arith::SQRT2];
+/// The steps of the coefficients `(a, b)` along those links.
+const STEP8: [crate::arith::Exact; 4] = [
+    crate::arith::Exact::new(1, 0, 0),
+    crate::arith::Exact::new(0, 1, 0),
+    crate::arith::Exact::new(1, 0, 0),
+    crate::arith::Exact::new(0, 1, 0),
+];
+/// Floats of 8-connected heights within this of each other are equal heights (see
+/// [`Contacts::scans8`]): 2e-6 is 4 times the float error and under a third of the gap.
+const PARENT_TOL: f64 = 2e-6;
+
+/// `relax8` of `skel1` with the link lengths as constants, starting from `init` (infinity
+/// in the forward scan, the cell's float in the backward one); returns the mask of the
+/// links along which the cell's (new) height is reached, which is the mask of its parents
+/// when the neighbours along `offs` are final.
+#[inline(always)]
+fn relax8c(
+    exact: &mut [crate::arith::Exact],
+    value: &mut [f64],
+    p: usize,
+    offs: &[isize; 4],
+    init: f64,
+) -> u8 {
+    let at = |o: isize| (p as isize + o) as usize;
+    let (lo, hi) = (offs.iter().min().unwrap_or(&0), offs.iter().max().unwrap_or(&0));
+    assert!(at(*lo) < value.len() && at(*hi) < value.len());
+    // SAFETY: the four neighbours are in bounds (asserted just above; the padding ring
+    // guarantees it for every image cell).
+    let v = |o: isize| unsafe { *value.get_unchecked(at(o)) };
+    let c = [v(offs[0]) + LINK8[0], v(offs[1]) + LINK8[1], v(offs[2]) + LINK8[2], v(offs[3]) + LINK8[3]];
+    // Selects rather than branches: which link wins is data-dependent and unpredictable.
+    let mut bv = init;
+    let mut best = 4usize;
+    for (k, &cv) in c.iter().enumerate() {
+        let take = cv < bv;
+        bv = if take { cv } else { bv };
+        best = if take { k } else { best };
+    }
+    if best != 4 {
+        exact[p] = exact[at(offs[best])].add(&STEP8[best]);
+    }
+    value[p] = bv;
+    let mut m = 0u8;
+    for (k, &cv) in c.iter().enumerate() {
+        m |= (((cv - bv).abs() < PARENT_TOL) as u8) << k;
+    }
+    m
 }

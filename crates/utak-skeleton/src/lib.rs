@@ -30,6 +30,8 @@ pub mod ridge;
 pub mod skel1;
 pub mod skel2;
 pub mod skel3;
+#[cfg(test)]
+mod reference;
 
 use contact::Contacts;
 use graph::SkeletalGraph;

@@ -78,20 +78,32 @@ impl Heights {
     pub fn compute_with(
         g: &Grid,
         conn: Connectivity,
-        mut final_at: impl FnMut(&[Exact], usize),
+        final_at: impl FnMut(&[Exact], usize),
     ) -> Heights {
+        let (mut h, stale) = Heights::scan(g, conn, final_at);
+        if stale {
+            h.refresh(g);
+        }
+        h
+    }
+
+    /// The two scans of [`Heights::compute_with`]; when the second value is `true` the floats
+    /// of free cells are still the ones carried along the scans (within the error bound of
+    /// `relax8`, so every decision taken on them is exact, but not bit-equal to the
+    /// coefficients' value) and the caller must [`Heights::refresh`] them, which the fused
+    /// contact scan does on its way, sparing a pass over both arrays.
+    pub(crate) fn scan(
+        g: &Grid,
+        conn: Connectivity,
+        mut final_at: impl FnMut(&[Exact], usize),
+    ) -> (Heights, bool) {
         assert!(conn != Connectivity::Euclidean, "Euclidean heights come from crate::euclid");
         let n = g.labels.len();
-        let mut exact = vec![Exact::ZERO; n];
+        let mut exact = zeroed_exact(n);
         let mut value = vec![0.0f64; n];
         let (up, lo) = links(conn);
         let up = offsets(g, &up);
         let lo = offsets(g, &lo);
-        for p in g.interior() {
-            if g.labels[p] == 0 {
-                value[p] = f64::INFINITY;
-            }
-        }
         // The float-only relaxation keeps its exactness argument for images whose sides add
         // up to less than 2^15 (see `relax8`).
         let fast = conn == Connectivity::C8 && g.w + g.h < (1 << 15);
@@ -105,10 +117,10 @@ impl Heights {
                 let (r0, r1, two) = (row(j), row(j + 1), j + 1 < g.h);
                 for k in 0..g.w + 2 {
                     if k < g.w && g.labels[r0 + k] == 0 {
-                        relax8(&mut exact, &mut value, r0 + k, &up);
+                        relax8::<true>(&mut exact, &mut value, r0 + k, &up);
                     }
                     if two && k >= 2 && g.labels[r1 + k - 2] == 0 {
-                        relax8(&mut exact, &mut value, r1 + k - 2, &up);
+                        relax8::<true>(&mut exact, &mut value, r1 + k - 2, &up);
                     }
                 }
                 j += 2;
@@ -119,17 +131,22 @@ impl Heights {
                 let r1 = if two { row(j as usize - 1) } else { 0 };
                 for k in (0..g.w + 2).rev() {
                     if k >= 2 && g.labels[r0 + k - 2] == 0 {
-                        relax8(&mut exact, &mut value, r0 + k - 2, &lo);
+                        relax8::<false>(&mut exact, &mut value, r0 + k - 2, &lo);
                         final_at(&exact, r0 + k - 2);
                     }
                     if two && k < g.w && g.labels[r1 + k] == 0 {
-                        relax8(&mut exact, &mut value, r1 + k, &lo);
+                        relax8::<false>(&mut exact, &mut value, r1 + k, &lo);
                         final_at(&exact, r1 + k);
                     }
                 }
                 j -= 2;
             }
         } else {
+            for p in g.interior() {
+                if g.labels[p] == 0 {
+                    value[p] = f64::INFINITY;
+                }
+            }
             for j in 0..g.h {
                 for p in row(j)..row(j) + g.w {
                     if g.labels[p] == 0 {
@@ -146,13 +163,32 @@ impl Heights {
                 }
             }
         }
+        // `relax` stores the coefficients' value, so only the fast scans leave stale floats.
+        (Heights { exact, value }, fast)
+    }
+
+    /// Replace the float of every free cell by the value of its coefficients.
+    pub(crate) fn refresh(&mut self, g: &Grid) {
         for p in g.interior() {
             if g.labels[p] == 0 {
-                value[p] = exact[p].value();
+                self.value[p] = self.exact[p].value();
             }
         }
-        Heights { exact, value }
     }
+}
+
+/// `n` zero heights, from zeroed memory: fresh pages then cost nothing until written, where
+/// `vec![Exact::ZERO; n]` writes every element (Exact is not known to the standard library
+/// as all-zero bits).
+pub(crate) fn zeroed_exact(n: usize) -> Vec<Exact> {
+    let mut v = std::mem::ManuallyDrop::new(vec![[0i32; 3]; n]);
+    let (ptr, len, cap) = (v.as_mut_ptr(), v.len(), v.capacity());
+    // SAFETY: `Exact` is three `i32` fields, so it has the size and alignment of `[i32; 3]`
+    // (asserted) and the allocation's layout matches; all-zero bits are `Exact::ZERO`.
+    const _: () = assert!(
+        std::mem::size_of::<Exact>() == 12 && std::mem::align_of::<Exact>() == 4
+    );
+    unsafe { Vec::from_raw_parts(ptr.cast::<Exact>(), len, cap) }
 }
 
 /// [`relax`] for the 8-connected network, where the float comparison alone is exact: two
@@ -161,9 +197,10 @@ impl Heights {
 /// links is within `M * ulp(M) ~ M^2 * 2^-52` of its exact value; for `M < 2^15` the error
 /// is 50 times smaller than the gap. The float is carried (not recomputed from the exact
 /// coefficients) to keep the conversion off the scan's dependency chain; the stored floats are
-/// recomputed from the coefficients after the scans.
+/// recomputed from the coefficients after the scans. `FIRST` (the forward scan) starts from
+/// infinity instead of reading the cell's float, so that no pass has to store it first.
 #[inline(always)]
-fn relax8(exact: &mut [Exact], value: &mut [f64], p: usize, ls: &[(isize, Exact, f64)]) {
+fn relax8<const FIRST: bool>(exact: &mut [Exact], value: &mut [f64], p: usize, ls: &[(isize, Exact, f64)]) {
     debug_assert!(ls.len() == 4);
     let at = |off: isize| (p as isize + off) as usize;
     let (o0, o1, o2, o3) = (ls[0].0, ls[1].0, ls[2].0, ls[3].0);
@@ -173,7 +210,7 @@ fn relax8(exact: &mut [Exact], value: &mut [f64], p: usize, ls: &[(isize, Exact,
     let v = |off: isize| unsafe { *value.get_unchecked(at(off)) };
     let c = [v(o0) + ls[0].2, v(o1) + ls[1].2, v(o2) + ls[2].2, v(o3) + ls[3].2];
     // Selects rather than branches: which link wins is data-dependent and unpredictable.
-    let mut bv = value[p];
+    let mut bv = if FIRST { f64::INFINITY } else { value[p] };
     let mut best = 4usize;
     for (k, &cv) in c.iter().enumerate() {
         let take = cv < bv;
@@ -183,6 +220,8 @@ fn relax8(exact: &mut [Exact], value: &mut [f64], p: usize, ls: &[(isize, Exact,
     if best != 4 {
         let (off, t, _) = ls[best];
         exact[p] = exact[at(off)].add(&t);
+        value[p] = bv;
+    } else if FIRST {
         value[p] = bv;
     }
 }

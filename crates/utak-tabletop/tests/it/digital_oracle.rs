@@ -648,3 +648,64 @@ fn sliver_tip_poking_past_tol_claims_the_square() {
     low[1].y = 15.0 + 1e-10;
     assert!(!impl_squares(&low, 24, 24).contains(&(10, 15)));
 }
+
+/// World validation against the oracle: two random objects close together are refused,
+/// naming the second and its polygon, exactly when the oracle finds a shared square (or the
+/// movable one on the verge); otherwise the world loads.
+#[test]
+fn shared_squares_are_refused_exactly_when_the_oracle_finds_them() {
+    let mut rng = Rng::new(15);
+    let (w, h) = (16usize, 16usize);
+    let verge = room(w, h);
+    let vsq = oracle_verge(&verge, w, h);
+    let (mut refused, mut loaded) = (0, 0);
+    for case in 0..3000 * deep() {
+        let a = {
+            let s = rng.range(0.5, 3.0);
+            let sh = random_shape(&mut rng, s);
+            place(&sh, rng.range(0.0, 6.3), P2::new(rng.range(4.0, 12.0), rng.range(4.0, 12.0)))
+        };
+        let b = {
+            let s = rng.range(0.5, 3.0);
+            let sh = random_shape(&mut rng, s);
+            let c = a[0] + P2::new(rng.range(-4.0, 4.0), rng.range(-4.0, 4.0));
+            place(&sh, rng.range(0.0, 6.3), c)
+        };
+        if [&a, &b].iter().any(|p| p.iter().any(|q| q.x < 0.0 || q.y < 0.0 || q.x > w as f64 || q.y > h as f64)) {
+            continue;
+        }
+        let (sa, sb) = (oracle_squares(&a, w, h, TOL), oracle_squares(&b, w, h, TOL));
+        let a_bad = sa.iter().any(|s| vsq.contains(s)) || sa.is_empty();
+        if a_bad {
+            continue;
+        }
+        let b_bad = sb.iter().any(|s| sa.contains(s) || vsq.contains(s)) || sb.is_empty();
+        let objects = vec![
+            ObjectSpec { name: "first".into(), colour: 'A', movable: true, polygon: a },
+            ObjectSpec { name: "second".into(), colour: 'C', movable: true, polygon: b },
+        ];
+        // Utak in a corner square left free by both.
+        let utak = (1..w - 1)
+            .flat_map(|i| (1..h - 1).map(move |j| (i, j)))
+            .find(|s| !sa.contains(s) && !sb.contains(s) && !near(s, &sa) && !near(s, &sb))
+            .map(|(i, j)| P2::new(i as f64 + 0.5, j as f64 + 0.5))
+            .unwrap();
+        let spec = WorldSpec { width: w, height: h, verge: verge.clone(), objects, utak, heading: 0.0 };
+        match Tabletop::new(&spec, Config::default()) {
+            Ok(_) => {
+                assert!(!b_bad, "case {case}: loaded, but the oracle finds the second object sharing a square: {spec:?}");
+                loaded += 1;
+            }
+            Err(e) => {
+                assert!(b_bad, "case {case}: refused ({e}), but the oracle finds no shared square");
+                assert_eq!((e.object.as_deref(), e.field.as_str()), (Some("second"), "polygon"), "case {case}: {e}");
+                refused += 1;
+            }
+        }
+    }
+    assert!(refused > 300 && loaded > 300, "refused {refused}, loaded {loaded}");
+}
+
+fn near(s: &(usize, usize), set: &BTreeSet<(usize, usize)>) -> bool {
+    (-1i64..=1).any(|di| (-1i64..=1).any(|dj| set.contains(&((s.0 as i64 + di) as usize, (s.1 as i64 + dj) as usize))))
+}

@@ -1,12 +1,12 @@
 """SHAPE benchmark: skeletal path-finding against grid A* on the same screens, in one process.
 
 One world (a 1024-unit room with 30 random convex obstacles, seeded) is projected at 1024^2
-and 4096^2 cells. For each screen: the planner is built once (distance transform, skeleton,
-holes, pathgraph), then the same 100 random queries are answered by skeletal path-finding
+and 4096^2 cells. For each screen: the planner is built once (the thesis's SKEL-3 skeleton
+pruned at bay 4, the exact distance transform for clearances, holes, pathgraph), then the same 100 random queries are answered by skeletal path-finding
 (k=1 and k=3, exact tightening) and by grid A* (8-connected, octile heuristic), and each
 length is divided by the exact shortest path (visibility graph). Run:
 
-    .venv/bin/python benchmarks/bench_shape.py [--queries 100] [--skel3]
+    .venv/bin/python benchmarks/bench_shape.py [--queries 100] [--only 1024]
 
 Prints one markdown table (the "## SHAPE" section of BENCHMARKS.md).
 """
@@ -96,7 +96,7 @@ def summary(res: dict) -> list[str]:
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--queries", type=int, default=100)
-    p.add_argument("--skel3", action="store_true", help="also time the thesis's SKEL-3 skeleton at 1024^2")
+    p.add_argument("--only", type=int, choices=(1024, 4096), help="run one screen size only")
     args = p.parse_args()
     polys = clutter(1, n=30, size=SIZE)
     print(f"One world: {len(polys)} convex obstacles in a {SIZE:.0f} x {SIZE:.0f} room; {args.queries} random queries (clearance >= 3).")
@@ -104,9 +104,9 @@ def main() -> int:
     print("100 queries: build + all queries vs all A*; per query: median query vs median A*).\n")
     print("| screen | method | build | median query | 1 query (incl. build) | all queries (incl. build) | speed-up, 1 query | speed-up, all | speed-up per query | median length / exact | worst | within 1% |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    runs = [(1.0, "feature"), (4.0, "feature")]
-    if args.skel3:
-        runs.insert(1, (1.0, "skel3"))
+    runs = [(1.0, "skel3"), (4.0, "skel3")]
+    if args.only:
+        runs = [r for r in runs if r[0] * SIZE == args.only]
     for resolution, skeleton in runs:
         for row in summary(run(resolution, skeleton, args.queries, polys)):
             print(row, flush=True)

@@ -9,7 +9,7 @@
 //! better routes), so the first `k` labels to reach the destination are the `k` shortest
 //! skeletal routes of distinct classes. Routes that revisit a skeletal cell (winding round an
 //! obstacle) are skipped, with `k + 2` spare labels per cell to make room for the simple ones.
-//! The skeleton ranks classes by skeletal length, not by taut length, so `k + 2` classes
+//! The skeleton ranks classes by skeletal length, not by taut length, so `k + 3` classes
 //! (`Query::candidates`) are tightened and the `k` shortest kept. Routes are then tightened ([`crate::rope`]) and
 //! sorted by tightened length.
 //!
@@ -61,7 +61,7 @@ pub struct Query {
     pub radius: f64,
     /// Tightening method.
     pub tighten: Tighten,
-    /// How many distinct skeletal classes to tighten before keeping the best `k` (0: `k + 2`).
+    /// How many distinct skeletal classes to tighten before keeping the best `k` (0: `k + 3`).
     /// The skeleton's ranking of classes is not the tightened one, so looking a little
     /// further finds the true shortest path more often.
     pub candidates: usize,
@@ -310,7 +310,7 @@ impl Planner {
         if q.candidates > 64 {
             return fault(format!("candidates = {}: ask for at most 64", q.candidates));
         }
-        let want = if q.candidates == 0 { q.k + 2 } else { q.candidates.max(q.k) };
+        let want = if q.candidates == 0 { q.k + 3 } else { q.candidates.max(q.k) };
         let paths = self.pathgraph.search(&self.screen, &self.cuts, sn, gn, want, r, &clear, 2 * want + 2, &self.extras);
         let mut routes = Vec::new();
         for mid in paths {

@@ -225,7 +225,14 @@ impl PathGraph {
             let first: Vec<usize> = nb.clone();
             for n in first {
                 if let Some(&u) = vid.get(&n) {
-                    // Two adjacent vertices: a chain of no cells, registered once.
+                    // Two adjacent vertices: a chain of no cells, registered once. A diagonal
+                    // pair with a skeletal cell beside both is already joined through it: the
+                    // diagonal would close a triangle round no hole (an L of three cells at a
+                    // junction), a spurious cycle that only enlarges the search.
+                    let (vi, vj, ni, nj) = (v % scr.width(), v / scr.width(), n % scr.width(), n / scr.width());
+                    if vi != ni && vj != nj && (on[scr.index(vi, nj)] || on[scr.index(ni, vj)]) {
+                        continue;
+                    }
                     if (v as u32) < n as u32 {
                         let (a, b) = (vid[&v], u);
                         let mut word = Vec::new();

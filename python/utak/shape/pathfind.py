@@ -79,7 +79,7 @@ def find_path(
         on the screen, or none. Circle routes are always relaxed on the screen.
     candidates : int, optional
         How many distinct classes to tighten before keeping the best ``k`` (default
-        ``k + 2``): the skeleton ranks classes by skeletal length, the result by taut length.
+        ``k + 3``): the skeleton ranks classes by skeletal length, the result by taut length.
 
     Returns
     -------

@@ -7,3 +7,4 @@ mod others;
 mod pathfind;
 mod rope;
 mod screen;
+mod skeletal;

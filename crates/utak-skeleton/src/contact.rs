@@ -246,18 +246,19 @@ impl Contacts {
         let mut first = if keep { self.ct[p] } else { EMPTY };
         let mut simple = first == EMPTY || first & FLAG == 0;
         if simple {
-            for (k, &o) in offs.iter().enumerate() {
-                if mask >> k & 1 != 0 {
-                    let v = self.ct[at(o)];
-                    if v == EMPTY {
-                        continue;
-                    }
-                    if v & FLAG != 0 || (first != EMPTY && v != first) {
-                        simple = false;
-                        break;
-                    }
-                    first = v;
+            // Only the set bits, lowest first: the links in their order, as in `pass`.
+            let mut m = mask;
+            while m != 0 {
+                let v = self.ct[at(offs[m.trailing_zeros() as usize])];
+                m &= m - 1;
+                if v == EMPTY {
+                    continue;
                 }
+                if v & FLAG != 0 || (first != EMPTY && v != first) {
+                    simple = false;
+                    break;
+                }
+                first = v;
             }
         }
         if simple {
@@ -503,8 +504,9 @@ fn relax8c(
     }
     value[p] = bv;
     let mut m = 0u8;
+    // `bv` is the least of the candidates and `init`, so `cv - bv` is never negative.
     for (k, &cv) in c.iter().enumerate() {
-        m |= (((cv - bv).abs() < PARENT_TOL) as u8) << k;
+        m |= ((cv - bv < PARENT_TOL) as u8) << k;
     }
     m
 }

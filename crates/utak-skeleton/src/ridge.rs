@@ -196,7 +196,10 @@ pub fn coarse(g: &Grid, h: &Heights, cells: &[bool], pts: Option<&RidgePoints>) 
 /// were already examined (their neighbourhood changed).
 #[inline(always)]
 fn coarse_visit(st: &mut [u8], p: usize, pw: usize, table: &[bool; 256], queue: &mut Vec<u32>) {
-    let s = st[p];
+    assert!(p > pw && p + pw + 1 < st.len(), "cell {p} has no full neighbourhood");
+    // SAFETY: every index below lies between p - pw - 1 and p + pw + 1 (asserted).
+    let get = |st: &[u8], y: usize| unsafe { *st.get_unchecked(y) };
+    let s = get(st, p);
     if s & IN == 0 {
         return;
     }
@@ -204,14 +207,18 @@ fn coarse_visit(st: &mut [u8], p: usize, pw: usize, table: &[bool; 256], queue: 
     let nb = [p + 1, p + 1 - pw, p - pw, p - 1 - pw, p - 1, p - 1 + pw, p + pw, p + 1 + pw];
     let mut m = 0u8;
     for (k, &y) in nb.iter().enumerate() {
-        m |= (st[y] & IN) << k;
+        m |= (get(st, y) & IN) << k;
     }
     if !table[m as usize] {
         return;
     }
     st[p] &= !IN;
-    for y in nb {
-        let t = st[y];
+    // Only neighbours in the set can need a second look: skip the rest at once.
+    let mut rest = m;
+    while rest != 0 {
+        let y = nb[rest.trailing_zeros() as usize];
+        rest &= rest - 1;
+        let t = get(st, y);
         if t & (IN | ANCHOR | DONE | QUEUED) == IN | DONE {
             st[y] = t | QUEUED;
             queue.push(y as u32);

@@ -3,6 +3,17 @@
 use crate::contact::{neighbourly_cells, neighbourly_sets, Contacts};
 use crate::grid::Grid;
 
+/// Whether the contact sets of cells `q` and `p` are not neighbourly; the common case, one
+/// contact on each side, without building slices. A function (not a closure) so that it is
+/// inlined into the scan's cell step.
+#[inline(always)]
+fn apart(c: &Contacts, q: usize, p: usize, pw: usize) -> bool {
+    match (c.single(q), c.single(p)) {
+        (Some(a), Some(b)) => !neighbourly_cells(a, b, pw),
+        _ => !neighbourly_sets(c.get(q), c.get(p), pw),
+    }
+}
+
 /// Constructed ridge points, as two masks over padded cells: `east[p]` marks a point between
 /// `p` and its east neighbour `p + 1`, `south[p]` one between `p` and `p + pw` (the next row).
 ///
@@ -74,16 +85,11 @@ impl RidgePoints {
         let mut east = vec![false; n];
         let mut south = vec![false; n];
         let (h, c) = Contacts::scans(g, conn, |c, p| {
-            // The common case, one contact on each side, without building slices.
-            let apart = |q: usize| match (c.single(q), c.single(p)) {
-                (Some(a), Some(b)) => !neighbourly_cells(a, b, pw),
-                _ => !neighbourly_sets(c.get(q), c.get(p), pw),
-            };
             cells[p] = c.count(p) > 1;
-            if g.labels[p - 1] == 0 && apart(p - 1) {
+            if g.labels[p - 1] == 0 && apart(c, p - 1, p, pw) {
                 east[p - 1] = true;
             }
-            if g.labels[p - pw] == 0 && apart(p - pw) {
+            if g.labels[p - pw] == 0 && apart(c, p - pw, p, pw) {
                 south[p - pw] = true;
             }
         });

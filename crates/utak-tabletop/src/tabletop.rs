@@ -499,45 +499,52 @@ impl Tabletop {
 
     /// Redraw body `k`'s digital representation after it moved.
     pub(crate) fn redraw(&mut self, k: usize) {
+        if self.cfg.mode.is_cartesian() {
+            return self.redraw_shared(k);
+        }
         let code = k as u16 + 2;
-        let cartesian = self.cfg.mode.is_cartesian();
-        let old = std::mem::take(&mut self.bodies[k].squares);
-        for &s in &old {
+        let mut squares = std::mem::take(&mut self.bodies[k].squares);
+        for &s in &squares {
             if self.owner[s as usize] == code {
                 self.owner[s as usize] = EMPTY;
             }
         }
-        let (w, h) = (self.w, self.h);
-        let mut squares = old;
         squares.clear();
+        let (w, h) = (self.w, self.h);
         let owner = &mut self.owner;
         digitize(&[self.bodies[k].current()], w, h, |i, j| {
             let s = j * w + i;
-            if owner[s] == EMPTY || cartesian {
-                if owner[s] != VERGE {
-                    owner[s] = code;
-                }
-                squares.push(s as u32);
-            } else {
-                // Only a restore of impossible poses gets here; check_invariants reports it.
-                squares.push(s as u32);
+            if owner[s] == EMPTY {
+                owner[s] = code;
             }
+            // Otherwise only a restore of impossible poses gets here; check_invariants says so.
+            squares.push(s as u32);
         });
         self.bodies[k].squares = squares;
-        if cartesian {
-            // In the Cartesian modes representations may share squares: give back the
-            // squares this body left to any other body still on them.
-            let region = self.bodies[k].aabb().inflated(2.0);
-            for m in 0..self.bodies.len() {
-                if m != k && self.bodies[m].aabb().meets(region) {
-                    let c = m as u16 + 2;
-                    for &s in &self.bodies[m].squares {
-                        if self.owner[s as usize] == EMPTY {
-                            self.owner[s as usize] = c;
-                        }
-                    }
-                }
+    }
+
+    /// In the Cartesian modes digital representations may share squares. The TABLE shows on
+    /// each square the verge, else the lowest-numbered object covering it, so what it shows
+    /// depends on the state alone, never on the order of past moves.
+    fn redraw_shared(&mut self, k: usize) {
+        let old = std::mem::take(&mut self.bodies[k].squares);
+        let (w, h) = (self.w, self.h);
+        let mut new = Vec::with_capacity(old.len());
+        digitize(&[self.bodies[k].current()], w, h, |i, j| new.push((j * w + i) as u32));
+        self.bodies[k].squares = new;
+        let mut region = self.bodies[k].aabb();
+        for &s in &old {
+            let (i, j) = ((s as usize % w) as f64, (s as usize / w) as f64);
+            region = region.union(crate::geom::Aabb { x0: i, y0: j, x1: i + 1.0, y1: j + 1.0 });
+        }
+        let near: Vec<usize> = (0..self.bodies.len()).filter(|&m| self.bodies[m].aabb().inflated(1.0).meets(region)).collect();
+        for &s in old.iter().chain(&self.bodies[k].squares) {
+            if self.owner[s as usize] == VERGE {
+                continue;
             }
+            // Squares lists are in increasing order (digitize goes row by row).
+            let first = near.iter().find(|&&m| self.bodies[m].squares.binary_search(&s).is_ok());
+            self.owner[s as usize] = first.map_or(EMPTY, |&m| m as u16 + 2);
         }
     }
 }

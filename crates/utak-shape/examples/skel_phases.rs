@@ -1,4 +1,4 @@
-//! Phase timings of SKEL-3 and its pruning on the benchmark room (not part of the docs).
+//! Phase timings of SKEL-3, ridge-following and pruning on the SHAPE benchmark room (BENCHMARKS.md, "SHAPE"): `skel_phases [cells per unit]`.
 use utak_shape::screen::{Screen, Window};
 use utak_shape::P2;
 use utak_skeleton::{grid::{Grid, Connectivity}, ridge, skel3::RidgePoints, graph::SkeletalGraph, pathgraph::PathGraph};

@@ -219,10 +219,12 @@ impl Contacts {
                 let vp = exact[p].value();
                 value[p] = vp;
                 let at = |o: isize| (p as isize + o) as usize;
+                // A neighbour is never closer than `vp` less its link (the triangle
+                // inequality), so "within PARENT_TOL" needs no absolute value.
+                let thr = vp + PARENT_TOL;
                 let mut m = 0u8;
                 for (k, &o) in up.iter().enumerate() {
-                    let d = value[at(o)] + LINK8[k] - vp;
-                    m |= ((d.abs() < PARENT_TOL) as u8) << k;
+                    m |= ((value[at(o)] + LINK8[k] < thr) as u8) << k;
                 }
                 c.pass_mask(p, &up, m, true, &mut parents, &mut scratch);
                 done(&c, p);
@@ -461,13 +463,6 @@ pub fn neighbourly_sets(a: &[u32], b: &[u32], pw: usize) -> bool {
 /// Lengths of the 8-connected links in the order of `UPPER8` and `LOWER8` (HV, diagonal,
 /// HV, diagonal).
 const LINK8: [f64; 4] = [1.0, crate::arith::SQRT2, 1.0, crate::arith::SQRT2];
-/// The steps of the coefficients `(a, b)` along those links.
-const STEP8: [crate::arith::Exact; 4] = [
-    crate::arith::Exact::new(1, 0, 0),
-    crate::arith::Exact::new(0, 1, 0),
-    crate::arith::Exact::new(1, 0, 0),
-    crate::arith::Exact::new(0, 1, 0),
-];
 /// Floats of 8-connected heights within this of each other are equal heights (see
 /// [`Contacts::scans8`]): 2e-6 is 4 times the float error and under a third of the gap.
 const PARENT_TOL: f64 = 2e-6;
@@ -491,22 +486,23 @@ fn relax8c(
     // guarantees it for every image cell).
     let v = |o: isize| unsafe { *value.get_unchecked(at(o)) };
     let c = [v(offs[0]) + LINK8[0], v(offs[1]) + LINK8[1], v(offs[2]) + LINK8[2], v(offs[3]) + LINK8[3]];
-    // Selects rather than branches: which link wins is data-dependent and unpredictable.
-    let mut bv = init;
-    let mut best = 4usize;
-    for (k, &cv) in c.iter().enumerate() {
-        let take = cv < bv;
-        bv = if take { cv } else { bv };
-        best = if take { k } else { best };
-    }
-    if best != 4 {
-        exact[p] = exact[at(offs[best])].add(&STEP8[best]);
+    let bv = init.min(c[0]).min(c[1]).min(c[2]).min(c[3]);
+    // The candidates equal to the least height (decided within PARENT_TOL, which is exact;
+    // no candidate is below `bv`, so no absolute value is needed). Any of them gives the
+    // same coefficients, since `a + b*sqrt2` represents a number uniquely; when `init` ties
+    // with a candidate the coefficients are rewritten with equal ones.
+    let thr = bv + PARENT_TOL;
+    let m = (c[0] < thr) as u8
+        | ((c[1] < thr) as u8) << 1
+        | ((c[2] < thr) as u8) << 2
+        | ((c[3] < thr) as u8) << 3;
+    if m != 0 {
+        let k = m.trailing_zeros() as usize;
+        // SAFETY: in bounds, as asserted above.
+        let e = unsafe { *exact.get_unchecked(at(offs[k])) };
+        let diag = (k & 1) as i32;
+        exact[p] = crate::arith::Exact::new(e.a + 1 - diag, e.b + diag, e.c);
     }
     value[p] = bv;
-    let mut m = 0u8;
-    // `bv` is the least of the candidates and `init`, so `cv - bv` is never negative.
-    for (k, &cv) in c.iter().enumerate() {
-        m |= ((cv - bv < PARENT_TOL) as u8) << k;
-    }
     m
 }

@@ -178,8 +178,9 @@ impl Skeleton {
             }
         };
         let mut hg = HalfGrid::new(&grid);
-        let band = ridge::coarse(&grid, &heights, &ridge, points.as_ref());
-        hg.mark(&grid, &band, &ridge, points.as_ref());
+        let band = ridge::coarse_state(&grid, &heights, &ridge, points.as_ref());
+        hg.mark_by(&grid, |p| band[p] & ridge::IN != 0, &ridge, points.as_ref());
+        drop(band);
         hg.thin(&grid, &heights);
         let graph = SkeletalGraph::from_half_grid(&hg, &grid, &heights);
         let half_w = hg.w;

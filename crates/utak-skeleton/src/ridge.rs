@@ -125,6 +125,17 @@ fn components(set: &[usize], adj: impl Fn(usize, usize) -> bool) -> Vec<Vec<usiz
 /// assert_eq!(kept.iter().filter(|&&k| k).count(), 1);
 /// ```
 pub fn coarse(g: &Grid, h: &Heights, cells: &[bool], pts: Option<&RidgePoints>) -> Vec<bool> {
+    coarse_state(g, h, cells, pts).iter().map(|&s| s & IN != 0).collect()
+}
+
+/// [`coarse`], returning the state bytes of the cells instead of a mask (a cell is kept
+/// when its [`IN`] bit is set), which spares the whole job a pass and an array.
+pub(crate) fn coarse_state(
+    g: &Grid,
+    h: &Heights,
+    cells: &[bool],
+    pts: Option<&RidgePoints>,
+) -> Vec<u8> {
     let table = simple_table();
     let n = g.labels.len();
     let pw = g.pw;
@@ -189,7 +200,7 @@ pub fn coarse(g: &Grid, h: &Heights, cells: &[bool], pts: Option<&RidgePoints>) 
         }
         queue.clear();
     }
-    st.iter().map(|&s| s & IN != 0).collect()
+    st
 }
 
 /// One step of [`coarse`]: remove cell `p` if it is simple, and queue its neighbours that
@@ -243,8 +254,18 @@ impl HalfGrid {
     /// what [`coarse`] kept of them), `cells` the ridge cells, `pts` the constructed ridge
     /// points (if any).
     pub fn mark(&mut self, g: &Grid, keep: &[bool], cells: &[bool], pts: Option<&RidgePoints>) {
+        self.mark_by(g, |p| keep[p], cells, pts);
+    }
+
+    /// [`HalfGrid::mark`] with the kept cells given by a test.
+    pub(crate) fn mark_by(
+        &mut self,
+        g: &Grid,
+        f: impl Fn(usize) -> bool,
+        cells: &[bool],
+        pts: Option<&RidgePoints>,
+    ) {
         let pw = g.pw;
-        let f = |p: usize| keep[p];
         for py in 1..g.ph - 1 {
             for px in 1..pw - 1 {
                 let p = py * pw + px;

@@ -109,7 +109,8 @@ pub struct Route {
     pub skeletal_length: f64,
     /// Least distance from the tightened path to any obstacle (world).
     pub clearance: f64,
-    /// Least quench along the route's cells (world): half the narrowest passage's width.
+    /// Least Euclidean distance from the route's cell centres to an obstacle cell centre (world):
+    /// about half the narrowest passage's width.
     pub width: f64,
     /// The homotopy word (signed hole numbers, reduced).
     pub word: Vec<i32>,
@@ -481,7 +482,9 @@ impl Planner {
             }
         };
         let xy: Vec<(i64, i64)> = runs.concat();
-        let width = xy.iter().map(|&(i, j)| self.skel.quench(scr.index(i as usize, j as usize))).fold(f64::INFINITY, f64::min) * scr.window.cell_size();
+        // Euclidean, like `clearance` and the Python `Screen.quench`: the skeleton's own height
+        // is the 8-connected network's, which overestimates a diagonal gap.
+        let width = xy.iter().map(|&(i, j)| self.features.dist(scr.index(i as usize, j as usize))).fold(f64::INFINITY, f64::min) * scr.window.cell_size();
         let mut word = Vec::new();
         let holes = self.cuts.holes.len() as i32;
         for (k, run) in runs.iter().enumerate() {

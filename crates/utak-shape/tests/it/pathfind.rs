@@ -51,3 +51,29 @@ fn small_room_with_one_block_has_two_routes() {
     let routes = Planner::new(scr.clone()).unwrap().find(&Query::new(P2::new(1.0, 1.0), P2::new(8.0, 8.0)).k(2)).unwrap();
     assert_eq!(routes.len(), 2);
 }
+
+/// A route's width is the least Euclidean distance from its cells to an obstacle cell
+/// (brute force over every obstacle cell, the frame included), not the 8-connected height.
+#[test]
+fn route_width_is_the_euclidean_distance_to_the_nearest_obstacle_cell() {
+    for seed in 0..4u64 {
+        let objs = clutter(seed, 6, 30.0);
+        let scr = screen(&objs, 30.0, 1.0);
+        let planner = Planner::new(scr.clone()).unwrap();
+        let mut rng = Rng(seed + 50);
+        let (s, g) = (free_point(&mut rng, &scr, 30.0, 1.0), free_point(&mut rng, &scr, 30.0, 1.0));
+        let Some(r) = planner.find(&Query::new(s, g)).unwrap().into_iter().next() else { continue };
+        let (w, h) = (scr.width() as i64, scr.height() as i64);
+        let mut want = f64::INFINITY;
+        for &(i, j) in &r.cells {
+            for b in -1..=h {
+                for a in -1..=w {
+                    if !scr.free_at(a, b) {
+                        want = want.min(((a - i as i64) as f64).hypot((b - j as i64) as f64));
+                    }
+                }
+            }
+        }
+        assert!((r.width - want).abs() < 1e-9, "seed {seed}: width {} but nearest obstacle cell at {want}", r.width);
+    }
+}

@@ -31,7 +31,8 @@ class Route:
     clearance : float
         Least distance from ``points`` to an obstacle (0 where the rope wraps a corner).
     width : float
-        Least quench along ``cells``: half the width of the narrowest passage used.
+        Least Euclidean quench (:attr:`Screen.quench`) along ``cells``: about half the width
+        of the narrowest passage used.
     word : tuple of int
         The homotopy word: signed numbers of the holes whose cuts the route crosses.
     description : str

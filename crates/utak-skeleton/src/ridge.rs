@@ -85,6 +85,13 @@ pub fn simple_table() -> [bool; 256] {
     t
 }
 
+/// [`simple_table`], computed once per process: building it takes a few hundred small
+/// allocations, which showed in the profile of small images.
+fn simple() -> &'static [bool; 256] {
+    static TABLE: std::sync::OnceLock<[bool; 256]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(simple_table)
+}
+
 fn components(set: &[usize], adj: impl Fn(usize, usize) -> bool) -> Vec<Vec<usize>> {
     let mut seen = vec![false; set.len()];
     let mut out = Vec::new();
@@ -136,14 +143,16 @@ pub(crate) fn coarse_state(
     cells: &[bool],
     pts: Option<&RidgePoints>,
 ) -> Vec<u8> {
-    let table = simple_table();
+    let table = simple();
     let n = g.labels.len();
     let pw = g.pw;
     let mut st = vec![0u8; n];
     let pad = crate::grid::PAD;
     let rows = || (0..g.h).map(|j| (j + pad) * pw + pad).map(|r| r..r + g.w);
     let mut bucket = vec![0u16; n];
-    let mut counts = vec![0u32; 1 << 16];
+    // Grown to the highest bucket met (rarely more than a few hundred), rather than all
+    // 2^16 buckets zeroed and scanned on every call.
+    let mut counts = vec![0u32; 256];
     // One raster pass: a cell's anchor marks come from itself, its west and its north
     // neighbours, all seen by the time it is counted.
     for r in rows() {
@@ -165,6 +174,9 @@ pub(crate) fn coarse_state(
             if st[p] & ANCHOR == 0 {
                 let b = (4.0 * h.value[p]).min(u16::MAX as f64) as u16;
                 bucket[p] = b;
+                if b as usize >= counts.len() {
+                    counts.resize(b as usize + 1, 0);
+                }
                 counts[b as usize] += 1;
             }
         }
@@ -189,14 +201,14 @@ pub(crate) fn coarse_state(
     let mut queue: Vec<u32> = Vec::new();
     for b in 0..nb {
         for &p in &order[start[b] as usize..start[b + 1] as usize] {
-            coarse_visit(&mut st, p as usize, pw, &table, &mut queue);
+            coarse_visit(&mut st, p as usize, pw, table, &mut queue);
         }
         let mut head = 0;
         while head < queue.len() {
             let p = queue[head] as usize;
             head += 1;
             st[p] &= !QUEUED;
-            coarse_visit(&mut st, p, pw, &table, &mut queue);
+            coarse_visit(&mut st, p, pw, table, &mut queue);
         }
         queue.clear();
     }
@@ -328,7 +340,7 @@ impl HalfGrid {
 
     /// Thin the free points down to the skeleton, as the module documentation describes.
     pub fn thin(&mut self, g: &Grid, h: &Heights) {
-        let table = simple_table();
+        let table = simple();
         let (buckets, counts, mut anchors) = self.buckets(g, h);
         let nb = counts.iter().rposition(|&c| c > 0).map_or(0, |b| b + 1);
         let mut start = vec![0u32; nb + 1];
@@ -349,15 +361,15 @@ impl HalfGrid {
         let mut queue: Vec<u32> = Vec::new();
         for b in 0..nb {
             for &x in &order[start[b] as usize..start[b + 1] as usize] {
-                self.visit(x as usize, &table, false, &mut queue);
+                self.visit(x as usize, table, false, &mut queue);
             }
-            self.drain(&table, false, &mut queue);
+            self.drain(table, false, &mut queue);
         }
         drop(order);
         anchors.sort_unstable();
         for &(_, x) in &anchors {
-            self.visit(x as usize, &table, true, &mut queue);
-            self.drain(&table, true, &mut queue);
+            self.visit(x as usize, table, true, &mut queue);
+            self.drain(table, true, &mut queue);
         }
     }
 
@@ -367,7 +379,8 @@ impl HalfGrid {
     #[allow(clippy::type_complexity)]
     fn buckets(&self, g: &Grid, h: &Heights) -> (Vec<u16>, Vec<u32>, Vec<(u16, u32)>) {
         let mut out = vec![0u16; self.state.len()];
-        let mut counts = vec![0u32; 1 << 16];
+        // Grown to the highest bucket met, as in `coarse_state`.
+        let mut counts = vec![0u32; 256];
         let mut anchors = Vec::new();
         let v = &h.value;
         let q = |k: f64| k.min(u16::MAX as f64) as u16;
@@ -395,6 +408,9 @@ impl HalfGrid {
                         if s & ANCHOR != 0 {
                             anchors.push((k, y as u32));
                         } else {
+                            if k as usize >= counts.len() {
+                                counts.resize(k as usize + 1, 0);
+                            }
                             counts[k as usize] += 1;
                         }
                     }

@@ -25,7 +25,7 @@ fn main() {
     let t = std::time::Instant::now();
     let p = Planner::new(scr).unwrap();
     eprintln!("planner {:.3}s, {} vertices, {} chains", t.elapsed().as_secs_f64(), p.pathgraph.vertex.len(), p.pathgraph.chains.len());
-    eprintln!("spurs {}", p.pathgraph.spur.iter().filter(|&&b| b).count());
+    eprintln!("spurs {}, vertices of degree 2: {}", p.pathgraph.spur.iter().filter(|&&b| b).count(), p.pathgraph.at.iter().filter(|a| a.len() == 2).count());
     let t = std::time::Instant::now();
     let r = p.find(&Query::new(P2::new(20.0, 20.0), P2::new(1000.0, 1000.0)).k(3)).unwrap();
     eprintln!("query {:.4}s, best {:.3}", t.elapsed().as_secs_f64(), r[0].length);

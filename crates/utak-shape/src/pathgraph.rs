@@ -4,7 +4,8 @@
 //! points in raster order, keeping line ends, so the topology is kept). Cells with other than
 //! two skeletal neighbours are the vertices (junctions and ends); the chains of two-neighbour
 //! cells between them are the edges, each with its length, its least clearance and its
-//! homotopy letters. A query splits the chains its two ends climbed onto and searches only
+//! homotopy letters; a vertex left with exactly two chains is no choice point and its chains
+//! are merged. A query splits the chains its two ends climbed onto and searches only
 //! this small graph, keeping up to `cap` labels of distinct words per vertex
 //! ([`crate::pathfind`] explains why that finds the `k` best classes).
 
@@ -284,6 +285,7 @@ impl PathGraph {
                 }
             }
         }
+        pg.contract();
         for (v, &c) in pg.vertex.iter().enumerate() {
             pg.place.insert(c, Place::Vertex(v as u32));
         }
@@ -294,6 +296,83 @@ impl PathGraph {
             }
         }
         pg
+    }
+
+    /// Merge the two chains at every vertex with exactly two (left where a dropped diagonal
+    /// or a dead end made one): such a vertex is no choice point, and the search's work grows
+    /// with the vertices. The merged chain keeps the vertex's cell among its cells.
+    fn contract(&mut self) {
+        let reversed = |ch: &Chain| Chain {
+            a: ch.b,
+            b: ch.a,
+            cells: ch.cells.iter().rev().copied().collect(),
+            len: ch.len,
+            clear: ch.clear,
+            word: ch.word.iter().rev().map(|x| -x).collect(),
+        };
+        let mut dead_chain = vec![false; self.chains.len()];
+        let mut dead_vertex = vec![false; self.vertex.len()];
+        for v in 0..self.vertex.len() {
+            if self.at[v].len() != 2 {
+                continue;
+            }
+            let ((c1, v_is_a1), (c2, v_is_a2)) = (self.at[v][0], self.at[v][1]);
+            if c1 == c2 {
+                continue; // a loop through this one vertex
+            }
+            // x runs into v, y out of it.
+            let x = if v_is_a1 { reversed(&self.chains[c1 as usize]) } else { self.chains[c1 as usize].clone() };
+            let y = if v_is_a2 { self.chains[c2 as usize].clone() } else { reversed(&self.chains[c2 as usize]) };
+            let mut word = x.word.clone();
+            for &l in &y.word {
+                if word.last() == Some(&-l) {
+                    word.pop();
+                } else {
+                    word.push(l);
+                }
+            }
+            let mut cells = x.cells.clone();
+            cells.push(self.vertex[v]);
+            cells.extend_from_slice(&y.cells);
+            let merged = Chain { a: x.a, b: y.b, cells, len: x.len + y.len, clear: x.clear.min(y.clear), word };
+            // The far ends now see c1 (c2 is gone); where both far ends are one vertex the
+            // merged chain is a loop there and that vertex keeps both of its ends.
+            for e in self.at[x.a as usize].iter_mut() {
+                if e.0 == c1 {
+                    *e = (c1, true);
+                    break;
+                }
+            }
+            for e in self.at[y.b as usize].iter_mut() {
+                if e.0 == c2 {
+                    *e = (c1, false);
+                    break;
+                }
+            }
+            self.chains[c1 as usize] = merged;
+            dead_chain[c2 as usize] = true;
+            dead_vertex[v] = true;
+            self.at[v].clear();
+        }
+        let mut id = vec![u32::MAX; self.vertex.len()];
+        let mut vertex = Vec::new();
+        for (v, &c) in self.vertex.iter().enumerate() {
+            if !dead_vertex[v] {
+                id[v] = vertex.len() as u32;
+                vertex.push(c);
+            }
+        }
+        let old = std::mem::take(&mut self.chains);
+        self.vertex = vertex;
+        self.at = vec![Vec::new(); self.vertex.len()];
+        for (k, mut ch) in old.into_iter().enumerate() {
+            if dead_chain[k] {
+                continue;
+            }
+            ch.a = id[ch.a as usize];
+            ch.b = id[ch.b as usize];
+            self.add(ch);
+        }
     }
 
     fn add(&mut self, ch: Chain) {

@@ -46,6 +46,8 @@ fn the_planners_pathgraph_has_one_cycle_per_hole() {
             }
         }
         let cycles = pg.chains.len() + comps - n;
+        // Every vertex is a choice point or an end (a lone loop's vertex aside).
+        assert!(pg.at.iter().all(|a| a.len() != 2 || a[0].0 == a[1].0), "seed {seed}: a vertex of degree 2");
         assert_eq!(cycles, p.cuts.holes.len(), "seed {seed}");
     }
 }

@@ -38,6 +38,11 @@ fn bench(c: &mut Criterion) {
         g.bench_with_input(BenchmarkId::new("full skel3", n), &n, |b, _| {
             b.iter(|| Skeleton::compute(grid.clone(), Options::default()))
         });
+        // What the whole job runs: heights, contacts and SKEL-3's ridge points in three
+        // fused scans (the stages below are the separate, general ones).
+        g.bench_with_input(BenchmarkId::new("fused scans", n), &n, |b, _| {
+            b.iter(|| RidgePoints::scans(&grid, Connectivity::C8))
+        });
         g.bench_with_input(BenchmarkId::new("heights", n), &n, |b, _| {
             b.iter(|| Heights::compute(&grid, Connectivity::C8))
         });

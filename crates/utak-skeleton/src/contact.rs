@@ -12,6 +12,22 @@
 use crate::grid::{Connectivity, Grid};
 use crate::skel1::{links, offsets, Heights};
 
+/// What the last contact scan does with each free cell as soon as its contacts are final
+/// (those of every cell before it are final too). A trait rather than only a closure so that
+/// a caller can have its step inlined into the scan (`#[inline(always)]` on its method; LLVM
+/// kept SKEL-3's closure out of line, a call per cell).
+pub(crate) trait CellDone {
+    /// Handle free cell `p`.
+    fn done(&mut self, c: &Contacts, p: usize);
+}
+
+impl<F: FnMut(&Contacts, usize)> CellDone for F {
+    #[inline(always)]
+    fn done(&mut self, c: &Contacts, p: usize) {
+        self(c, p)
+    }
+}
+
 const FLAG: u32 = 1 << 31;
 const EMPTY: u32 = u32::MAX;
 
@@ -158,7 +174,7 @@ impl Contacts {
     /// lengths are constants (even links 1, odd links sqrt2, in both link orders), and the
     /// order of the cells is that of [`Heights::compute_with`], so the contact pool is built
     /// in the same order too. Pinned to the exact scans on thousands of images (tests).
-    fn scans8(g: &Grid, mut done: impl FnMut(&Contacts, usize)) -> (Heights, Contacts) {
+    pub(crate) fn scans8(g: &Grid, mut done: impl CellDone) -> (Heights, Contacts) {
         let n = g.labels.len();
         let pw = g.pw as isize;
         let mut exact = crate::skel1::zeroed_exact(n);
@@ -227,7 +243,7 @@ impl Contacts {
                     m |= ((value[at(o)] + LINK8[k] < thr) as u8) << k;
                 }
                 c.pass_mask(p, &up, m, true, &mut parents, &mut scratch);
-                done(&c, p);
+                done.done(&c, p);
             }
         }
         (Heights { exact, value }, c)

@@ -14,6 +14,31 @@ fn apart(c: &Contacts, q: usize, p: usize, pw: usize) -> bool {
     }
 }
 
+/// SKEL-2's and SKEL-3's tests on a cell as soon as its contacts are final: whether it has
+/// several contacts, and whether it is apart from its west and north neighbours. The same
+/// as the closure in [`RidgePoints::scans`], as a type whose step is always inlined.
+struct PairTests<'a> {
+    labels: &'a [i32],
+    pw: usize,
+    cells: &'a mut [bool],
+    east: &'a mut [bool],
+    south: &'a mut [bool],
+}
+
+impl crate::contact::CellDone for PairTests<'_> {
+    #[inline(always)]
+    fn done(&mut self, c: &Contacts, p: usize) {
+        let pw = self.pw;
+        self.cells[p] = c.count(p) > 1;
+        if self.labels[p - 1] == 0 && apart(c, p - 1, p, pw) {
+            self.east[p - 1] = true;
+        }
+        if self.labels[p - pw] == 0 && apart(c, p - pw, p, pw) {
+            self.south[p - pw] = true;
+        }
+    }
+}
+
 /// Constructed ridge points, as two masks over padded cells: `east[p]` marks a point between
 /// `p` and its east neighbour `p + 1`, `south[p]` one between `p` and `p + pw` (the next row).
 ///
@@ -84,6 +109,12 @@ impl RidgePoints {
         let mut cells = vec![false; n];
         let mut east = vec![false; n];
         let mut south = vec![false; n];
+        if conn == crate::grid::Connectivity::C8 && g.w + g.h < (1 << 15) {
+            // The fused 8-connected scans, with the pair tests inlined into their last scan.
+            let t = PairTests { labels: &g.labels, pw, cells: &mut cells, east: &mut east, south: &mut south };
+            let (h, c) = Contacts::scans8(g, t);
+            return (h, c, cells, RidgePoints { east, south });
+        }
         let (h, c) = Contacts::scans(g, conn, |c, p| {
             cells[p] = c.count(p) > 1;
             if g.labels[p - 1] == 0 && apart(c, p - 1, p, pw) {

@@ -110,26 +110,25 @@ impl Tabletop {
     /// First contact angle of body `k` turning about `pivot` by up to `phi >= 0` (clockwise
     /// when `cw`) with the open occupied squares: the doughnut-slice scan.
     pub(crate) fn body_rotate_digital(&self, k: usize, pivot: P2, phi: f64, cw: bool, ign: Ignore) -> Option<f64> {
-        self.rotate_scan(k, pivot, phi, cw, |turned, tb, out| {
+        self.rotate_scan(k, pivot, phi, cw, |tb, out| {
             squares_in(tb, |i, j| {
                 if self.blocks(i, j, ign) {
                     out(&square_piece(i, j));
                 }
             });
-            let _ = turned;
         })
     }
 
     /// The chunked doughnut-slice scan shared by the digital and Cartesian turns: for each
-    /// chunk of angle, `pieces(triangle, swept box, visit)` offers the obstacles near the
-    /// swept region of one triangle.
+    /// chunk of angle, `pieces(swept box, visit)` offers the obstacles near the region one
+    /// triangle sweeps.
     pub(crate) fn rotate_scan(
         &self,
         k: usize,
         pivot: P2,
         phi: f64,
         cw: bool,
-        pieces: impl Fn(&[P2; 3], Aabb, &mut dyn FnMut(&[P2])),
+        pieces: impl Fn(Aabb, &mut dyn FnMut(&[P2])),
     ) -> Option<f64> {
         let body = &self.bodies[k];
         let r_max = body.current().iter().map(|&v| (v - pivot).norm()).fold(0.0, f64::max);
@@ -157,7 +156,7 @@ impl Tabletop {
                     };
                     tb = tb.union(arc);
                 }
-                pieces(&t, tb, &mut |piece: &[P2]| {
+                pieces(tb, &mut |piece: &[P2]| {
                     if let Some(a) = contact::rotate(&t, pivot, piece, span.min(best), cw) {
                         best = best.min(a);
                     }
@@ -251,7 +250,7 @@ impl Tabletop {
         let r_max = self.bodies[k].current().iter().map(|&v| (v - pivot).norm()).fold(0.0, f64::max);
         let disk = Aabb { x0: pivot.x - r_max, x1: pivot.x + r_max, y0: pivot.y - r_max, y1: pivot.y + r_max };
         let pieces = self.gather_pieces(disk, Some(k));
-        self.rotate_scan(k, pivot, phi, cw, |_, tb, out| {
+        self.rotate_scan(k, pivot, phi, cw, |tb, out| {
             for (piece, pb) in &pieces {
                 if tb.meets(*pb) {
                     out(piece);

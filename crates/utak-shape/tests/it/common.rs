@@ -2,23 +2,8 @@
 use utak_shape::screen::{Screen, Window};
 use utak_shape::P2;
 
-/// A small deterministic generator (SplitMix64), so scenes need no dependency.
-pub struct Rng(pub u64);
-impl Rng {
-    pub fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E3779B97F4A7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58476D1CE4E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D049BB133111EB);
-        z ^ (z >> 31)
-    }
-    pub fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    pub fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.unit()
-    }
-}
+/// The seeded generator the simulator's scenes use (SplitMix64).
+pub use utak_tabletop::scenes::SplitMix as Rng;
 
 /// `n` random convex polygons (5-7 sided, radius 2-6) in a `size x size` room, kept apart.
 pub fn clutter(seed: u64, n: usize, size: f64) -> Vec<(String, Vec<P2>)> {
@@ -33,7 +18,7 @@ pub fn clutter(seed: u64, n: usize, size: f64) -> Vec<(String, Vec<P2>)> {
         if centres.iter().any(|&(d, s)| (d - c).norm() < r + s + 2.5) {
             continue;
         }
-        let k = 5 + (rng.next() % 3) as usize;
+        let k = 5 + (rng.next_u64() % 3) as usize;
         let phase = rng.range(0.0, 1.0);
         let poly: Vec<P2> = (0..k)
             .map(|m| {

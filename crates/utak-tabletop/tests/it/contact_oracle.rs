@@ -1088,29 +1088,35 @@ fn long_motions_on_a_large_table_match_oracle() {
         let Some(mut t) = t else { continue };
         for step in 0..10 {
             let occ = Occ::of(&t);
-            let p = t.utak();
             let what = format!("stick case {case} step {step}");
-            if step % 2 == 0 {
-                let d = rng.range(-30.0, 30.0);
-                let dir = random_dir(&mut rng);
-                let u = direction(dir) * d.signum();
-                let own = (p.x.floor() as i64, p.y.floor() as i64);
-                let pt = point_contact(p, u, d.abs() + 1e-6, own, &|i, j| {
-                    let c = occ.code(i, j);
-                    c != 0 && c != n + 2
-                });
-                let hit = earlier(body_contact_digital(&t, &occ, n, Motion::Translate(u), d.abs() + 1e-6), pt);
-                let r = t.pushto(d, dir).unwrap();
-                assert_achieved(&format!("{what}: pushto({d}, {dir})"), d.abs(), hit, 0.01, r.achieved.abs(), r.response);
-            } else {
-                let phi = rng.range(-3.0, 3.0);
-                let hit = body_contact_digital(&t, &occ, n, Motion::Rotate(p, phi >= 0.0), phi.abs());
-                let r_max = t.bodies()[n].current().iter().map(|&v| (v - p).norm()).fold(0.0, f64::max);
-                let r = t.turn(phi).unwrap();
-                assert_achieved(&format!("{what}: turn({phi})"), phi.abs(), hit, 0.01 / r_max, r.achieved.abs(), r.response);
-            }
+            held_step(&mut t, &occ, n, step % 2 == 0, 30.0, &mut rng, &what);
             t.check_invariants().unwrap();
         }
+    }
+}
+
+/// One pushto (a random distance up to `max_d`) or turn of held body `k`, its achieved amount
+/// checked against the oracle's first contact (the object's and, for a push, Utak's own).
+fn held_step(t: &mut Tabletop, occ: &Occ, k: usize, push: bool, max_d: f64, rng: &mut Rng, what: &str) {
+    let p = t.utak();
+    if push {
+        let d = rng.range(-max_d, max_d);
+        let dir = random_dir(rng);
+        let u = direction(dir) * d.signum();
+        let own = (p.x.floor() as i64, p.y.floor() as i64);
+        let pt = point_contact(p, u, d.abs() + 1e-6, own, &|i, j| {
+            let c = occ.code(i, j);
+            c != 0 && c != k + 2
+        });
+        let hit = earlier(body_contact_digital(t, occ, k, Motion::Translate(u), d.abs() + 1e-6), pt);
+        let r = t.pushto(d, dir).unwrap();
+        assert_achieved(&format!("{what}: pushto({d}, {dir})"), d.abs(), hit, 0.01, r.achieved.abs(), r.response);
+    } else {
+        let phi = rng.range(-3.0, 3.0);
+        let hit = body_contact_digital(t, occ, k, Motion::Rotate(p, phi >= 0.0), phi.abs());
+        let r_max = t.bodies()[k].current().iter().map(|&v| (v - p).norm()).fold(0.0, f64::max);
+        let r = t.turn(phi).unwrap();
+        assert_achieved(&format!("{what}: turn({phi})"), phi.abs(), hit, 0.01 / r_max, r.achieved.abs(), r.response);
     }
 }
 
@@ -1320,24 +1326,8 @@ fn far_from_the_origin_on_a_4096_table() {
                 assert_achieved(&format!("{what}: slide({d}, {dir}) from {p:?}"), d.abs(), hit, 0.01, r.achieved.abs(), r.response);
             } else {
                 let k = t.holding().unwrap();
-                if rng.chance(0.5) {
-                    let d = rng.range(-5.0, 5.0);
-                    let dir = random_dir(&mut rng);
-                    let u = direction(dir) * d.signum();
-                    let pt = point_contact(p, u, d.abs() + 1e-6, own, &|i, j| {
-                        let c = occ.code(i, j);
-                        c != 0 && c != k + 2
-                    });
-                    let hit = earlier(body_contact_digital(&t, &occ, k, Motion::Translate(u), d.abs() + 1e-6), pt);
-                    let r = t.pushto(d, dir).unwrap();
-                    assert_achieved(&format!("{what}: pushto({d}, {dir})"), d.abs(), hit, 0.01, r.achieved.abs(), r.response);
-                } else {
-                    let phi = rng.range(-3.0, 3.0);
-                    let hit = body_contact_digital(&t, &occ, k, Motion::Rotate(p, phi >= 0.0), phi.abs());
-                    let r_max = t.bodies()[k].current().iter().map(|&v| (v - p).norm()).fold(0.0, f64::max);
-                    let r = t.turn(phi).unwrap();
-                    assert_achieved(&format!("{what}: turn({phi})"), phi.abs(), hit, 0.01 / r_max, r.achieved.abs(), r.response);
-                }
+                let push = rng.chance(0.5);
+                held_step(&mut t, &occ, k, push, 5.0, &mut rng, &what);
                 if step % 7 == 0 {
                     t.letgo();
                 }

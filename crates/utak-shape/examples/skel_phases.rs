@@ -1,24 +1,11 @@
 //! Phase timings of SKEL-3, ridge-following and pruning on the SHAPE benchmark room (BENCHMARKS.md, "SHAPE"): `skel_phases [cells per unit]`.
+mod common;
 use utak_shape::screen::{Screen, Window};
-use utak_shape::P2;
 use utak_skeleton::{grid::{Grid, Connectivity}, ridge, skel3::RidgePoints, graph::SkeletalGraph, pathgraph::PathGraph};
 
 fn main() {
     let res: f64 = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(1.0);
-    let mut objs = Vec::new();
-    let mut seed = 1u64;
-    let mut rnd = || {
-        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
-    for k in 0..30 {
-        let (cx, cy, r) = (60.0 + 900.0 * rnd(), 60.0 + 900.0 * rnd(), 20.0 + 30.0 * rnd());
-        let poly: Vec<P2> = (0..6).map(|m| {
-            let a = std::f64::consts::TAU * (m as f64 + 0.3 * rnd()) / 6.0;
-            P2::new(cx + r * a.cos(), cy + r * a.sin())
-        }).collect();
-        objs.push((format!("ob{k}"), poly));
-    }
+    let objs = common::room_obstacles();
     let scr = Screen::from_polygons(&objs, Window::bounds(0.0, 0.0, 1024.0, 1024.0, res)).unwrap();
     let (w, h) = (scr.width(), scr.height());
     let (cells, sets) = scr.label_sets();

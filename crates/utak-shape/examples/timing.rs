@@ -1,24 +1,12 @@
 //! Phase timings of the planner on a cluttered 1024-unit room (`UTAK_SHAPE_TIMING=1`).
+mod common;
 use utak_shape::pathfind::{Planner, Query};
 use utak_shape::screen::{Screen, Window};
 use utak_shape::P2;
 
 fn main() {
     let res: f64 = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(4.0);
-    let mut objs = Vec::new();
-    let mut seed = 1u64;
-    let mut rnd = || {
-        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
-    for k in 0..30 {
-        let (cx, cy, r) = (60.0 + 900.0 * rnd(), 60.0 + 900.0 * rnd(), 20.0 + 30.0 * rnd());
-        let poly: Vec<P2> = (0..6).map(|m| {
-            let a = std::f64::consts::TAU * (m as f64 + 0.3 * rnd()) / 6.0;
-            P2::new(cx + r * a.cos(), cy + r * a.sin())
-        }).collect();
-        objs.push((format!("ob{k}"), poly));
-    }
+    let objs = common::room_obstacles();
     let t = std::time::Instant::now();
     let scr = Screen::from_polygons(&objs, Window::bounds(0.0, 0.0, 1024.0, 1024.0, res)).unwrap();
     eprintln!("screen {:.3}s", t.elapsed().as_secs_f64());

@@ -2,7 +2,7 @@
 //! crests as edges.
 use crate::contact::Contacts;
 use crate::grid::Grid;
-use crate::junction::junction_sets;
+use crate::junction::{junction_sets, Ahead};
 use crate::ridge::{HalfGrid, ANCHOR, IN};
 use crate::skel1::Heights;
 
@@ -47,20 +47,41 @@ impl SkeletalGraph {
     pub fn from_half_grid(hg: &HalfGrid, g: &Grid, h: &Heights) -> SkeletalGraph {
         let set = hg.points_in();
         let group = junction_sets(&set, hg.w);
+        // Vertex of each point: a junction set's first point comes before its other points
+        // (the group's representative is its lowest index), so numbering in order of the
+        // points numbers the vertices in order of their first points.
         let mut node_of = vec![u32::MAX; set.len()];
-        let mut gr = SkeletalGraph::default();
-        let mut members: Vec<Vec<u32>> = Vec::new();
+        let mut nv = 0u32;
         for i in 0..set.len() {
             let rep = if group[i] == u32::MAX { i } else { group[i] as usize };
             if node_of[rep] == u32::MAX {
-                node_of[rep] = members.len() as u32;
-                members.push(Vec::new());
+                node_of[rep] = nv;
+                nv += 1;
             }
             node_of[i] = node_of[rep];
-            members[node_of[i] as usize].push(set[i]);
         }
-        gr.point_start.push(0);
-        for m in &members {
+        drop(group);
+        // The points of each vertex in CSR form, ascending within a vertex.
+        let nv = nv as usize;
+        let mut gr = SkeletalGraph { point_start: vec![0; nv + 1], ..SkeletalGraph::default() };
+        for &v in &node_of {
+            gr.point_start[v as usize + 1] += 1;
+        }
+        for v in 0..nv {
+            gr.point_start[v + 1] += gr.point_start[v];
+        }
+        let mut fill = gr.point_start.clone();
+        gr.points = vec![0; set.len()];
+        for (i, &v) in node_of.iter().enumerate() {
+            gr.points[fill[v as usize] as usize] = set[i];
+            fill[v as usize] += 1;
+        }
+        drop(fill);
+        gr.pos.reserve_exact(nv);
+        gr.quench.reserve_exact(nv);
+        gr.kind.reserve_exact(nv);
+        for v in 0..nv {
+            let m = &gr.points[gr.point_start[v] as usize..gr.point_start[v + 1] as usize];
             let k = m.len() as f64;
             let (mut sx, mut sy, mut q) = (0.0, 0.0, 0.0f64);
             for &x in m {
@@ -85,14 +106,12 @@ impl SkeletalGraph {
             gr.pos.push([sx / k, sy / k]);
             gr.quench.push(q);
             gr.kind.push(kind);
-            gr.points.extend_from_slice(m);
-            gr.point_start.push(gr.points.len() as u32);
         }
-        let at = |x: u32| set.binary_search(&x).ok();
         let w = hg.w as u32;
+        let has = |y: u32| hg.state[y as usize] & IN != 0;
+        let mut below = Ahead::new(&set);
         for (i, &x) in set.iter().enumerate() {
-            let has = |y: u32| hg.state[y as usize] & IN != 0;
-            let link = |j: usize, gr: &mut SkeletalGraph| {
+            let mut link = |j: usize| {
                 let (a, b) = (node_of[i], node_of[j]);
                 if a != b {
                     let (pa, pb) = (gr.pos[a as usize], gr.pos[b as usize]);
@@ -100,20 +119,21 @@ impl SkeletalGraph {
                     gr.length.push((pa[0] - pb[0]).hypot(pa[1] - pb[1]));
                 }
             };
-            if let Some(j) = at(x + 1) {
-                link(j, &mut gr);
+            if set.get(i + 1) == Some(&(x + 1)) {
+                link(i + 1);
             }
-            if let Some(j) = at(x + w) {
-                link(j, &mut gr);
+            below.seek(x + w - 1);
+            if let Some(j) = below.at(x + w) {
+                link(j);
             }
             if !has(x + 1) && !has(x + w) {
-                if let Some(j) = at(x + w + 1) {
-                    link(j, &mut gr);
+                if let Some(j) = below.at(x + w + 1) {
+                    link(j);
                 }
             }
             if !has(x - 1) && !has(x + w) {
-                if let Some(j) = at(x + w - 1) {
-                    link(j, &mut gr);
+                if let Some(j) = below.at(x + w - 1) {
+                    link(j);
                 }
             }
         }

@@ -26,12 +26,13 @@ fn main() {
     let n = a.first().copied().unwrap_or(1024);
     let reps = a.get(1).copied().unwrap_or(10);
     let img = room(n);
-    let grid = Grid::from_labels(&img, n, n).unwrap();
     let mut best = f64::INFINITY;
     let mut edges = 0;
     for _ in 0..reps {
         let t = std::time::Instant::now();
-        let sk = Skeleton::compute(grid.clone(), Options::default());
+        // From the labels each time, as a caller does (the padded grid is part of the job).
+        let grid = Grid::from_labels(&img, n, n).unwrap();
+        let sk = Skeleton::compute(grid, Options::default());
         edges += sk.pathgraph.edges.len();
         drop(sk);
         best = best.min(t.elapsed().as_secs_f64());

@@ -46,6 +46,12 @@ pub struct Contacts {
     pool: Vec<u32>,
 }
 
+impl Drop for Contacts {
+    fn drop(&mut self) {
+        crate::pool::give(std::mem::take(&mut self.ct));
+    }
+}
+
 impl Contacts {
     /// Steps 2 and 3 of SKEL-2 (the contact unions) given final heights.
     ///
@@ -177,10 +183,11 @@ impl Contacts {
     pub(crate) fn scans8(g: &Grid, mut done: impl CellDone) -> (Heights, Contacts) {
         let n = g.labels.len();
         let pw = g.pw as isize;
-        let mut exact = crate::skel1::zeroed_exact(n);
-        let mut value = vec![0.0f64; n];
+        let mut exact = crate::pool::take(n, crate::arith::Exact::ZERO);
+        let mut value = crate::pool::take(n, 0.0f64);
         // Obstacle cells are their own contact; free cells get EMPTY in the first scan.
-        let ct: Vec<u32> = (0..n as u32).collect();
+        let mut ct = crate::pool::take(n, 0u32);
+        ct.iter_mut().enumerate().for_each(|(p, c)| *c = p as u32);
         let mut c = Contacts { ct, pool: Vec::new() };
         let up = [-1, -pw - 1, -pw, -pw + 1];
         let lo = [1, pw + 1, pw, pw - 1];

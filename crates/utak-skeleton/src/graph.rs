@@ -173,6 +173,23 @@ impl SkeletalGraph {
         out: &mut Vec<u32>,
     ) {
         out.clear();
+        self.for_each_contact(v, hg_w, g, c, |q| out.push(q));
+        out.sort_unstable();
+        out.dedup();
+    }
+
+    /// Call `f` on each contact of vertex `v`, in no particular order and possibly more than
+    /// once (a contact shared by two of its cells): for callers that only classify contacts,
+    /// this spares [`SkeletalGraph::contacts_of`]'s sort.
+    #[inline]
+    pub fn for_each_contact(
+        &self,
+        v: usize,
+        hg_w: usize,
+        g: &Grid,
+        c: &Contacts,
+        mut f: impl FnMut(u32),
+    ) {
         for &x in self.points_of(v) {
             let (hx, hy) = (x as usize % hg_w, x as usize / hg_w);
             let p = (hy / 2) * g.pw + hx / 2;
@@ -184,12 +201,10 @@ impl SkeletalGraph {
             };
             for &q in cand {
                 if g.labels[q] == 0 {
-                    out.extend_from_slice(c.get(q));
+                    c.get(q).iter().for_each(|&k| f(k));
                 }
             }
         }
-        out.sort_unstable();
-        out.dedup();
     }
 
     /// Vertex degrees.

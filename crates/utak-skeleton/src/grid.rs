@@ -85,6 +85,12 @@ pub struct Grid {
     pub labels: Vec<i32>,
 }
 
+impl Drop for Grid {
+    fn drop(&mut self) {
+        crate::pool::give(std::mem::take(&mut self.labels));
+    }
+}
+
 impl Grid {
     /// Build from `w*h` labels in row order (`labels[j*w + i]` is cell `(i, j)`).
     /// Negative labels are refused (they are reserved for the outside).
@@ -105,7 +111,7 @@ impl Grid {
         }
         let pw = w + 2 * PAD;
         let ph = h + 2 * PAD;
-        let mut padded = vec![OUTSIDE; pw * ph];
+        let mut padded = crate::pool::take(pw * ph, OUTSIDE);
         for j in 0..h {
             let row = (j + PAD) * pw + PAD;
             padded[row..row + w].copy_from_slice(&labels[j * w..(j + 1) * w]);

@@ -25,6 +25,7 @@ pub mod grid;
 pub mod junction;
 pub mod parallel;
 pub mod pathgraph;
+pub mod pool;
 pub mod prune;
 pub mod ridge;
 pub mod skel1;
@@ -128,6 +129,12 @@ pub struct Skeleton {
     pub pathgraph: PathGraph,
 }
 
+impl Drop for Skeleton {
+    fn drop(&mut self) {
+        pool::give(std::mem::take(&mut self.ridge));
+    }
+}
+
 impl Skeleton {
     /// Compute the skeleton of a labelled image of `w x h` cells in row order.
     ///
@@ -180,7 +187,7 @@ impl Skeleton {
         let mut hg = HalfGrid::new(&grid);
         let band = ridge::coarse_state(&grid, &heights, &ridge, points.as_ref());
         hg.mark_by(&grid, |p| band[p] & ridge::IN != 0, &ridge, points.as_ref());
-        drop(band);
+        pool::give(band);
         hg.thin(&grid, &heights);
         let graph = SkeletalGraph::from_half_grid(&hg, &grid, &heights);
         let half_w = hg.w;

@@ -82,14 +82,15 @@ impl PathGraph {
         pg.chain_start.push(0);
         pg.left_start.push(0);
         pg.right_start.push(0);
-        let mut scratch = Vec::new();
-        let walk = |v0: usize, pv: &mut Vec<u32>, pg: &mut PathGraph, used: &mut Vec<bool>, scratch: &mut Vec<u32>| {
+        let mut chain = Vec::new();
+        let walk = |v0: usize, pv: &mut Vec<u32>, pg: &mut PathGraph, used: &mut Vec<bool>, chain: &mut Vec<u32>| {
             for a in start[v0]..start[v0 + 1] {
                 let (mut next, mut e) = adj[a as usize];
                 if used[e as usize] {
                     continue;
                 }
-                let mut chain = vec![v0 as u32];
+                chain.clear();
+                chain.push(v0 as u32);
                 let mut len = 0.0;
                 loop {
                     used[e as usize] = true;
@@ -115,8 +116,8 @@ impl PathGraph {
                 let (a, b) = (pv[v0], pv[*chain.last().unwrap() as usize]);
                 pg.edges.push([a, b]);
                 pg.length.push(len);
-                let (l, r) = sides(gr, &chain, half_w, g, c, scratch);
-                pg.chain.extend_from_slice(&chain);
+                let (l, r) = sides(gr, chain, half_w, g, c);
+                pg.chain.extend_from_slice(chain);
                 pg.chain_start.push(pg.chain.len() as u32);
                 pg.left.extend(l);
                 pg.left_start.push(pg.left.len() as u32);
@@ -126,7 +127,7 @@ impl PathGraph {
         };
         for v in 0..n {
             if pv[v] != u32::MAX {
-                walk(v, &mut pv, &mut pg, &mut used, &mut scratch);
+                walk(v, &mut pv, &mut pg, &mut used, &mut chain);
             }
         }
         for v in 0..n {
@@ -134,7 +135,7 @@ impl PathGraph {
             if has_unused {
                 pv[v] = pg.vertices.len() as u32;
                 pg.vertices.push(v as u32);
-                walk(v, &mut pv, &mut pg, &mut used, &mut scratch);
+                walk(v, &mut pv, &mut pg, &mut used, &mut chain);
             }
         }
         pg
@@ -179,35 +180,34 @@ impl PathGraph {
 
 /// Object labels of contacts left and right of a chain, sampled at its interior vertices (at
 /// both ends for a single crest).
-fn sides(
-    gr: &SkeletalGraph,
-    chain: &[u32],
-    half_w: usize,
-    g: &Grid,
-    c: &Contacts,
-    scratch: &mut Vec<u32>,
-) -> (Vec<i32>, Vec<i32>) {
+fn sides(gr: &SkeletalGraph, chain: &[u32], half_w: usize, g: &Grid, c: &Contacts) -> (Vec<i32>, Vec<i32>) {
     let mut left = Vec::new();
     let mut right = Vec::new();
+    // Neighbouring contacts mostly belong to the same object: skip a label equal to the
+    // last one pushed, and sort out the rest at the end.
+    let push = |v: &mut Vec<i32>, lab: i32| {
+        if v.last() != Some(&lab) {
+            v.push(lab);
+        }
+    };
     let k = chain.len();
-    let range: Vec<usize> = if k > 2 { (1..k - 1).collect() } else { (0..k).collect() };
+    let range = if k > 2 { 1..k - 1 } else { 0..k };
     for i in range {
         let v = chain[i] as usize;
         let a = gr.pos[chain[i.saturating_sub(1)] as usize];
         let b = gr.pos[chain[(i + 1).min(k - 1)] as usize];
         let d = [b[0] - a[0], b[1] - a[1]];
         let p = gr.pos[v];
-        gr.contacts_of(v, half_w, g, c, scratch);
-        for &q in scratch.iter() {
+        gr.for_each_contact(v, half_w, g, c, |q| {
             let (qx, qy) = g.coords(q as usize);
             let cr = d[0] * (qy as f64 - p[1]) - d[1] * (qx as f64 - p[0]);
             let lab = g.labels[q as usize];
             if cr > 0.0 {
-                left.push(lab);
+                push(&mut left, lab);
             } else if cr < 0.0 {
-                right.push(lab);
+                push(&mut right, lab);
             }
-        }
+        });
     }
     left.sort_unstable();
     left.dedup();

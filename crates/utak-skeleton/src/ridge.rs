@@ -146,10 +146,10 @@ pub(crate) fn coarse_state(
     let table = simple();
     let n = g.labels.len();
     let pw = g.pw;
-    let mut st = vec![0u8; n];
+    let mut st = crate::pool::take(n, 0u8);
     let pad = crate::grid::PAD;
     let rows = || (0..g.h).map(|j| (j + pad) * pw + pad).map(|r| r..r + g.w);
-    let mut bucket = vec![0u16; n];
+    let mut bucket = crate::pool::take(n, 0u16);
     // Grown to the highest bucket met (rarely more than a few hundred), rather than all
     // 2^16 buckets zeroed and scanned on every call.
     let mut counts = vec![0u32; 256];
@@ -187,7 +187,7 @@ pub(crate) fn coarse_state(
         start[b + 1] = start[b] + counts[b];
     }
     let mut fill = start.clone();
-    let mut order = vec![0u32; start[nb] as usize];
+    let mut order = crate::pool::take(start[nb] as usize, 0u32);
     for r in rows() {
         for p in r {
             if st[p] & (IN | ANCHOR) == IN {
@@ -197,7 +197,7 @@ pub(crate) fn coarse_state(
             }
         }
     }
-    drop(bucket);
+    crate::pool::give(bucket);
     let mut queue: Vec<u32> = Vec::new();
     for b in 0..nb {
         for &p in &order[start[b] as usize..start[b + 1] as usize] {
@@ -212,6 +212,7 @@ pub(crate) fn coarse_state(
         }
         queue.clear();
     }
+    crate::pool::give(order);
     st
 }
 
@@ -249,6 +250,12 @@ fn coarse_visit(st: &mut [u8], p: usize, pw: usize, table: &[bool; 256], queue: 
     }
 }
 
+impl Drop for HalfGrid {
+    fn drop(&mut self) {
+        crate::pool::give(std::mem::take(&mut self.state));
+    }
+}
+
 impl HalfGrid {
     /// An empty half-grid over the padded network.
     ///
@@ -259,7 +266,7 @@ impl HalfGrid {
     pub fn new(g: &Grid) -> HalfGrid {
         let w = 2 * g.pw - 1;
         let h = 2 * g.ph - 1;
-        HalfGrid { w, h, state: vec![0; w * h] }
+        HalfGrid { w, h, state: crate::pool::take(w * h, 0u8) }
     }
 
     /// Mark free points and anchors: `keep` are the cells taken as free (the free cells, or
@@ -357,7 +364,7 @@ impl HalfGrid {
                 fill[b] += 1;
             }
         }
-        drop(buckets);
+        crate::pool::give(buckets);
         let mut queue: Vec<u32> = Vec::new();
         for b in 0..nb {
             for &x in &order[start[b] as usize..start[b + 1] as usize] {
@@ -378,7 +385,7 @@ impl HalfGrid {
     /// of free non-anchor points per bucket and the anchors with their buckets.
     #[allow(clippy::type_complexity)]
     fn buckets(&self, g: &Grid, h: &Heights) -> (Vec<u16>, Vec<u32>, Vec<(u16, u32)>) {
-        let mut out = vec![0u16; self.state.len()];
+        let mut out = crate::pool::take(self.state.len(), 0u16);
         // Grown to the highest bucket met, as in `coarse_state`.
         let mut counts = vec![0u32; 256];
         let mut anchors = Vec::new();

@@ -50,6 +50,13 @@ pub(crate) fn offsets(g: &Grid, ls: &[Link]) -> Vec<(isize, Exact, f64)> {
         .collect()
 }
 
+impl Drop for Heights {
+    fn drop(&mut self) {
+        crate::pool::give(std::mem::take(&mut self.exact));
+        crate::pool::give(std::mem::take(&mut self.value));
+    }
+}
+
 impl Heights {
     /// Steps 1 and 2 of SKEL-1 on the 8- or 16-connected network.
     ///

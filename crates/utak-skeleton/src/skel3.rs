@@ -59,6 +59,13 @@ pub struct RidgePoints {
     pub south: Vec<bool>,
 }
 
+impl Drop for RidgePoints {
+    fn drop(&mut self) {
+        crate::pool::give(std::mem::take(&mut self.east));
+        crate::pool::give(std::mem::take(&mut self.south));
+    }
+}
+
 impl RidgePoints {
     /// Step 4 of SKEL-3.
     ///
@@ -106,9 +113,9 @@ impl RidgePoints {
     ) -> (crate::skel1::Heights, Contacts, Vec<bool>, RidgePoints) {
         let n = g.labels.len();
         let pw = g.pw;
-        let mut cells = vec![false; n];
-        let mut east = vec![false; n];
-        let mut south = vec![false; n];
+        let mut cells = crate::pool::take(n, false);
+        let mut east = crate::pool::take(n, false);
+        let mut south = crate::pool::take(n, false);
         if conn == crate::grid::Connectivity::C8 && g.w + g.h < (1 << 15) {
             // The fused 8-connected scans, with the pair tests inlined into their last scan.
             let t = PairTests { labels: &g.labels, pw, cells: &mut cells, east: &mut east, south: &mut south };

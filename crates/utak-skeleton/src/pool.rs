@@ -1,0 +1,154 @@
+//! Large buffers kept across calls on the same thread.
+//!
+//! A skeleton of an `n`-cell image needs about 45 bytes per cell in a dozen arrays (labels,
+//! heights, contacts, ridge masks, the thinning's state and order). Freshly allocated, every
+//! page of them is a page fault when first written; freed, the C allocator hands most of them
+//! back to the system (heap trimming, and `munmap` above its mmap threshold). On the machines
+//! measured this cost about a third of the whole job. So the arrays come from, and return to,
+//! a small per-thread pool: a skeleton dropped on a thread gives its buffers to the next one
+//! computed there.
+//!
+//! What it holds: at most [`limit`] bytes per thread (1 GiB by default; a 4096² skeleton
+//! uses about 750 MB), in at most eight buffers of each element type, none under 64 KiB.
+//! [`release`] frees them at once; [`set_limit`]`(0)` turns the pool off.
+//!
+//! ```
+//! use utak_skeleton::{pool, Skeleton, Options};
+//! let sk = Skeleton::compute_labels(&vec![0; 256 * 256], 256, 256, Options::default()).unwrap();
+//! drop(sk);
+//! assert!(pool::held() > 0); // the next skeleton on this thread reuses these
+//! pool::release();
+//! assert_eq!(pool::held(), 0);
+//! ```
+use std::cell::{Cell, RefCell};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+static LIMIT: AtomicUsize = AtomicUsize::new(1 << 30);
+/// Buffers smaller than this are simply freed: they cost few page faults.
+const MIN_BYTES: usize = 1 << 16;
+/// Buffers kept per element type: more than one skeleton uses of any type.
+const PER_TYPE: usize = 8;
+
+thread_local! {
+    static HELD: Cell<usize> = const { Cell::new(0) };
+}
+
+/// An element type with a pool of its own.
+pub trait Pooled: Copy + 'static {
+    /// Run `f` on this thread's pool of buffers of this type (`None` while the thread's
+    /// storage is being torn down).
+    fn with_pool<R>(f: impl FnOnce(&mut Vec<Vec<Self>>) -> R) -> Option<R>;
+}
+
+macro_rules! pooled {
+    ($($t:ty),*) => {$(
+        impl Pooled for $t {
+            fn with_pool<R>(f: impl FnOnce(&mut Vec<Vec<Self>>) -> R) -> Option<R> {
+                thread_local! {
+                    static POOL: RefCell<Vec<Vec<$t>>> = const { RefCell::new(Vec::new()) };
+                }
+                POOL.try_with(|p| f(&mut p.borrow_mut())).ok()
+            }
+        }
+    )*};
+}
+
+pooled!(u8, u16, u32, i32, f64, bool, crate::arith::Exact);
+
+fn bytes<T>(v: &Vec<T>) -> usize {
+    v.capacity() * std::mem::size_of::<T>()
+}
+
+fn add_held(d: isize) {
+    let _ = HELD.try_with(|h| h.set((h.get() as isize + d) as usize));
+}
+
+/// A vector of `n` copies of `fill`, in a pooled buffer when one is large enough (the
+/// smallest such), else freshly allocated.
+pub(crate) fn take<T: Pooled>(n: usize, fill: T) -> Vec<T> {
+    let found = T::with_pool(|p| {
+        let best = (0..p.len()).filter(|&k| p[k].capacity() >= n).min_by_key(|&k| p[k].capacity());
+        best.map(|k| p.swap_remove(k))
+    })
+    .flatten();
+    match found {
+        Some(mut v) => {
+            add_held(-(bytes(&v) as isize));
+            v.clear();
+            v.resize(n, fill);
+            v
+        }
+        None => vec![fill; n],
+    }
+}
+
+/// Give a buffer back to this thread's pool (or free it: small, over the limit, or the
+/// pool of its type full, in which case the smallest buffer goes).
+pub(crate) fn give<T: Pooled>(v: Vec<T>) {
+    let b = bytes(&v);
+    if b < MIN_BYTES || HELD.try_with(|h| h.get()).unwrap_or(usize::MAX).saturating_add(b) > limit() {
+        return;
+    }
+    let dropped = T::with_pool(|p| {
+        p.push(v);
+        if p.len() > PER_TYPE {
+            let k = (0..p.len()).min_by_key(|&k| p[k].capacity()).expect("not empty");
+            let small = p.swap_remove(k);
+            return bytes(&small);
+        }
+        0
+    });
+    if let Some(d) = dropped {
+        add_held(b as isize - d as isize);
+    }
+}
+
+/// Bytes held by this thread's pool.
+///
+/// ```
+/// utak_skeleton::pool::release();
+/// assert_eq!(utak_skeleton::pool::held(), 0);
+/// ```
+pub fn held() -> usize {
+    HELD.try_with(|h| h.get()).unwrap_or(0)
+}
+
+/// Free every buffer held by this thread's pool.
+///
+/// ```
+/// utak_skeleton::pool::release();
+/// ```
+pub fn release() {
+    fn clear<T: Pooled>() {
+        T::with_pool(|p| p.clear());
+    }
+    clear::<u8>();
+    clear::<u16>();
+    clear::<u32>();
+    clear::<i32>();
+    clear::<f64>();
+    clear::<bool>();
+    clear::<crate::arith::Exact>();
+    let _ = HELD.try_with(|h| h.set(0));
+}
+
+/// The most bytes a thread's pool may hold (for all threads; buffers already held stay).
+///
+/// ```
+/// let old = utak_skeleton::pool::limit();
+/// utak_skeleton::pool::set_limit(0); // no pooling
+/// assert_eq!(utak_skeleton::pool::limit(), 0);
+/// utak_skeleton::pool::set_limit(old);
+/// ```
+pub fn set_limit(bytes: usize) {
+    LIMIT.store(bytes, Ordering::Relaxed);
+}
+
+/// The current limit of [`set_limit`].
+///
+/// ```
+/// assert!(utak_skeleton::pool::limit() <= usize::MAX);
+/// ```
+pub fn limit() -> usize {
+    LIMIT.load(Ordering::Relaxed)
+}

@@ -183,10 +183,14 @@ impl Contacts {
     pub(crate) fn scans8(g: &Grid, mut done: impl CellDone) -> (Heights, Contacts) {
         let n = g.labels.len();
         let pw = g.pw as isize;
-        let mut exact = crate::pool::take(n, crate::arith::Exact::ZERO);
-        let mut value = crate::pool::take(n, 0.0f64);
+        // Every element is written before it is read: the ring here, the image cells in the
+        // first scan (obstacles 0).
+        let mut exact = crate::pool::take_stale(n);
+        let mut value = crate::pool::take_stale(n);
+        crate::grid::fill_ring(&mut exact, g.pw, g.ph, crate::arith::Exact::ZERO);
+        crate::grid::fill_ring(&mut value, g.pw, g.ph, 0.0);
         // Obstacle cells are their own contact; free cells get EMPTY in the first scan.
-        let mut ct = crate::pool::take(n, 0u32);
+        let mut ct = crate::pool::take_stale(n);
         ct.iter_mut().enumerate().for_each(|(p, c)| *c = p as u32);
         let mut c = Contacts { ct, pool: Vec::new() };
         let up = [-1, -pw - 1, -pw, -pw + 1];
@@ -201,13 +205,21 @@ impl Contacts {
         while j < g.h {
             let (r0, r1, two) = (row(j), row(j + 1), j + 1 < g.h);
             for k in 0..g.w + 2 {
-                if k < g.w && free(r0 + k) {
-                    c.ct[r0 + k] = EMPTY;
-                    relax8c(&mut exact, &mut value, r0 + k, &up, f64::INFINITY);
+                if k < g.w {
+                    if free(r0 + k) {
+                        c.ct[r0 + k] = EMPTY;
+                        relax8c(&mut exact, &mut value, r0 + k, &up, f64::INFINITY);
+                    } else {
+                        (exact[r0 + k], value[r0 + k]) = (crate::arith::Exact::ZERO, 0.0);
+                    }
                 }
-                if two && k >= 2 && free(r1 + k - 2) {
-                    c.ct[r1 + k - 2] = EMPTY;
-                    relax8c(&mut exact, &mut value, r1 + k - 2, &up, f64::INFINITY);
+                if two && k >= 2 {
+                    if free(r1 + k - 2) {
+                        c.ct[r1 + k - 2] = EMPTY;
+                        relax8c(&mut exact, &mut value, r1 + k - 2, &up, f64::INFINITY);
+                    } else {
+                        (exact[r1 + k - 2], value[r1 + k - 2]) = (crate::arith::Exact::ZERO, 0.0);
+                    }
                 }
             }
             j += 2;

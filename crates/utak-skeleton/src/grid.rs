@@ -85,6 +85,16 @@ pub struct Grid {
     pub labels: Vec<i32>,
 }
 
+/// Set the [`PAD`]-wide ring of a padded `pw x ph` array to `x`.
+pub(crate) fn fill_ring<T: Copy>(v: &mut [T], pw: usize, ph: usize, x: T) {
+    v[..PAD * pw].fill(x);
+    v[(ph - PAD) * pw..].fill(x);
+    for j in PAD..ph - PAD {
+        v[j * pw..j * pw + PAD].fill(x);
+        v[(j + 1) * pw - PAD..(j + 1) * pw].fill(x);
+    }
+}
+
 impl Drop for Grid {
     fn drop(&mut self) {
         crate::pool::give(std::mem::take(&mut self.labels));
@@ -111,7 +121,8 @@ impl Grid {
         }
         let pw = w + 2 * PAD;
         let ph = h + 2 * PAD;
-        let mut padded = crate::pool::take(pw * ph, OUTSIDE);
+        let mut padded = crate::pool::take_stale(pw * ph);
+        fill_ring(&mut padded, pw, ph, OUTSIDE);
         for j in 0..h {
             let row = (j + PAD) * pw + PAD;
             padded[row..row + w].copy_from_slice(&labels[j * w..(j + 1) * w]);

@@ -63,15 +63,19 @@ fn add_held(d: isize) {
     let _ = HELD.try_with(|h| h.set((h.get() as isize + d) as usize));
 }
 
-/// A vector of `n` copies of `fill`, in a pooled buffer when one is large enough (the
-/// smallest such), else freshly allocated.
-pub(crate) fn take<T: Pooled>(n: usize, fill: T) -> Vec<T> {
-    let found = T::with_pool(|p| {
+/// The smallest pooled buffer of at least `n` elements, out of the pool.
+fn best_fit<T: Pooled>(n: usize) -> Option<Vec<T>> {
+    T::with_pool(|p| {
         let best = (0..p.len()).filter(|&k| p[k].capacity() >= n).min_by_key(|&k| p[k].capacity());
         best.map(|k| p.swap_remove(k))
     })
-    .flatten();
-    match found {
+    .flatten()
+}
+
+/// A vector of `n` copies of `fill`, in a pooled buffer when one is large enough (the
+/// smallest such), else freshly allocated.
+pub(crate) fn take<T: Pooled>(n: usize, fill: T) -> Vec<T> {
+    match best_fit::<T>(n) {
         Some(mut v) => {
             add_held(-(bytes(&v) as isize));
             v.clear();
@@ -79,6 +83,24 @@ pub(crate) fn take<T: Pooled>(n: usize, fill: T) -> Vec<T> {
             v
         }
         None => vec![fill; n],
+    }
+}
+
+/// A vector of `n` elements for a caller that writes every element before reading it: a
+/// pooled buffer keeps its old contents (valid values of `T`, only stale), which spares
+/// [`take`]'s fill; a fresh one is zeroed by the allocator.
+pub(crate) fn take_stale<T: Pooled + Default>(n: usize) -> Vec<T> {
+    match best_fit::<T>(n) {
+        Some(mut v) => {
+            add_held(-(bytes(&v) as isize));
+            if v.len() >= n {
+                v.truncate(n);
+            } else {
+                v.resize(n, T::default());
+            }
+            v
+        }
+        None => vec![T::default(); n],
     }
 }
 

@@ -149,7 +149,8 @@ pub(crate) fn coarse_state(
     let mut st = crate::pool::take(n, 0u8);
     let pad = crate::grid::PAD;
     let rows = || (0..g.h).map(|j| (j + pad) * pw + pad).map(|r| r..r + g.w);
-    let mut bucket = crate::pool::take(n, 0u16);
+    // Read only where written (the free cells that are not anchors).
+    let mut bucket = crate::pool::take_stale::<u16>(n);
     // Grown to the highest bucket met (rarely more than a few hundred), rather than all
     // 2^16 buckets zeroed and scanned on every call.
     let mut counts = vec![0u32; 256];
@@ -187,7 +188,7 @@ pub(crate) fn coarse_state(
         start[b + 1] = start[b] + counts[b];
     }
     let mut fill = start.clone();
-    let mut order = crate::pool::take(start[nb] as usize, 0u32);
+    let mut order = crate::pool::take_stale::<u32>(start[nb] as usize);
     for r in rows() {
         for p in r {
             if st[p] & (IN | ANCHOR) == IN {
@@ -385,7 +386,8 @@ impl HalfGrid {
     /// of free non-anchor points per bucket and the anchors with their buckets.
     #[allow(clippy::type_complexity)]
     fn buckets(&self, g: &Grid, h: &Heights) -> (Vec<u16>, Vec<u32>, Vec<(u16, u32)>) {
-        let mut out = crate::pool::take(self.state.len(), 0u16);
+        // Read only at the points of the band, which are all written here.
+        let mut out = crate::pool::take_stale::<u16>(self.state.len());
         // Grown to the highest bucket met, as in `coarse_state`.
         let mut counts = vec![0u32; 256];
         let mut anchors = Vec::new();

@@ -173,20 +173,23 @@ impl Contacts {
     /// there (see `relax8` in `skel1`): two different heights `a + b*sqrt2` below `M` differ
     /// by at least `1 / (2 M)` (`a^2 - 2 b^2` is a non-zero integer), 7.6e-6 for `M = 2^15`,
     /// while the floats compared are within 5e-7 of their exact values, so "within
-    /// [`PARENT_TOL`]" is exactly "equal". The parents of a cell along its LOWER links are
-    /// read off the candidates of its own relaxation (its height is final there, and so are
-    /// those of its LOWER neighbours), which spares the contact pass of the backward scan all
-    /// its height reads; the parents along UPPER links come from the final floats. The link
-    /// lengths are constants (even links 1, odd links sqrt2, in both link orders), and the
-    /// order of the cells is that of [`Heights::compute_with`], so the contact pool is built
-    /// in the same order too. Pinned to the exact scans on thousands of images (tests).
+    /// [`PARENT_TOL`]" is exactly "equal". The floats carried along the two height scans are
+    /// those of `relax8` (the same additions and minima, in rows: the three links from the
+    /// row already done for the whole row, then the link along the row cell by cell); the
+    /// parents of a row's cells come from its final floats, a row at a time. The exact
+    /// coefficients are not carried at all: once a cell's contacts are final, its height is
+    /// the octile distance to any of them (a nearest obstacle cell), which gives `a` and `b`
+    /// and the final float. Pinned to the exact scans on thousands of images (tests); the
+    /// contact pool's layout differs from theirs, its sets do not.
     pub(crate) fn scans8(g: &Grid, mut done: impl CellDone) -> (Heights, Contacts) {
         let n = g.labels.len();
-        let pw = g.pw as isize;
+        let (w, pwu) = (g.w, g.pw);
+        let pw = pwu as isize;
+        let free = |p: usize| g.labels[p] == 0;
         // Every element is written before it is read: the ring here, the image cells in the
-        // first scan (obstacles 0).
+        // first scan (obstacles 0, the exact coefficients of free cells in the last one).
         let mut exact = crate::pool::take_stale(n);
-        let mut value = crate::pool::take_stale(n);
+        let mut value: Vec<f64> = crate::pool::take_stale(n);
         crate::grid::fill_ring(&mut exact, g.pw, g.ph, crate::arith::Exact::ZERO);
         crate::grid::fill_ring(&mut value, g.pw, g.ph, 0.0);
         // Obstacle cells are their own contact; free cells get EMPTY in the first scan.
@@ -196,72 +199,97 @@ impl Contacts {
         let up = [-1, -pw - 1, -pw, -pw + 1];
         let lo = [1, pw + 1, pw, pw - 1];
         let pad = crate::grid::PAD;
-        let row = |j: usize| (j + pad) * g.pw + pad;
-        let free = |p: usize| g.labels[p] == 0;
+        let row = |j: usize| (j + pad) * pwu + pad;
+        // Each scan takes a row at a time: the candidates from the row already done (three
+        // links, independent, so the loop vectorises), then the one sequential link along
+        // the row (a min and an add per cell), then the parent masks from the final values
+        // (vectorises again), then the contact unions cell by cell.
+        let mut cand = vec![0.0f64; w];
+        let mut mask = vec![0u8; w];
+        let (s2, one) = (crate::arith::SQRT2, 1.0f64);
         let mut scratch = Vec::with_capacity(64);
         let mut parents = Vec::with_capacity(16);
-        // Two rows at once, the second two cells behind the first, as in `Heights::scan`.
-        let mut j = 0;
-        while j < g.h {
-            let (r0, r1, two) = (row(j), row(j + 1), j + 1 < g.h);
-            for k in 0..g.w + 2 {
-                if k < g.w {
-                    if free(r0 + k) {
-                        c.ct[r0 + k] = EMPTY;
-                        relax8c(&mut exact, &mut value, r0 + k, &up, f64::INFINITY);
-                    } else {
-                        (exact[r0 + k], value[r0 + k]) = (crate::arith::Exact::ZERO, 0.0);
-                    }
-                }
-                if two && k >= 2 {
-                    if free(r1 + k - 2) {
-                        c.ct[r1 + k - 2] = EMPTY;
-                        relax8c(&mut exact, &mut value, r1 + k - 2, &up, f64::INFINITY);
-                    } else {
-                        (exact[r1 + k - 2], value[r1 + k - 2]) = (crate::arith::Exact::ZERO, 0.0);
-                    }
-                }
-            }
-            j += 2;
-        }
-        let mut j = g.h as isize - 1;
-        while j >= 0 {
-            let (r0, two) = (row(j as usize), j >= 1);
-            let r1 = if two { row(j as usize - 1) } else { 0 };
-            for k in (0..g.w + 2).rev() {
-                if k >= 2 && free(r0 + k - 2) {
-                    let p = r0 + k - 2;
-                    let vp = value[p];
-                    let m = relax8c(&mut exact, &mut value, p, &lo, vp);
-                    c.pass_mask(p, &lo, m, false, &mut parents, &mut scratch);
-                }
-                if two && k < g.w && free(r1 + k) {
-                    let p = r1 + k;
-                    let vp = value[p];
-                    let m = relax8c(&mut exact, &mut value, p, &lo, vp);
-                    c.pass_mask(p, &lo, m, false, &mut parents, &mut scratch);
-                }
-            }
-            j -= 2;
-        }
+        // Forward: heights over UPPER links.
         for j in 0..g.h {
             let r = row(j);
-            for p in r..r + g.w {
+            {
+                let (above, here) = value.split_at_mut(r);
+                let a = &above[r - pwu - 1..r - pwu + w + 1];
+                for i in 0..w {
+                    let x = fmin(fmin(a[i] + s2, a[i + 1] + one), a[i + 2] + s2);
+                    cand[i] = if g.labels[r + i] == 0 { x } else { 0.0 };
+                }
+                let mut west = above[r - 1];
+                for i in 0..w {
+                    let x = if g.labels[r + i] == 0 { fmin(cand[i], west + one) } else { 0.0 };
+                    here[i] = x;
+                    west = x;
+                }
+            }
+            for i in 0..w {
+                if free(r + i) {
+                    c.ct[r + i] = EMPTY;
+                } else {
+                    exact[r + i] = crate::arith::Exact::ZERO;
+                }
+            }
+        }
+        // Backward: heights over LOWER links, each cell starting from its forward height,
+        // then the unions over its LOWER parents.
+        for j in (0..g.h).rev() {
+            let r = row(j);
+            {
+                let (here, below) = value.split_at_mut(r + pwu - 1);
+                let b = &below[..w + 2];
+                let here = &mut here[r..r + w];
+                for i in 0..w {
+                    let x = fmin(fmin(here[i], b[i + 2] + s2), fmin(b[i + 1] + one, b[i] + s2));
+                    cand[i] = if g.labels[r + i] == 0 { x } else { 0.0 };
+                }
+            }
+            let mut east = value[r + w];
+            for i in (0..w).rev() {
+                let x = if g.labels[r + i] == 0 { fmin(cand[i], east + one) } else { 0.0 };
+                value[r + i] = x;
+                east = x;
+            }
+            parent_masks(&value, r, w, &lo, &mut mask);
+            for i in (0..w).rev() {
+                if free(r + i) {
+                    c.pass_mask(r + i, &lo, mask[i], false, &mut parents, &mut scratch);
+                }
+            }
+        }
+        // Forward again: unions over UPPER parents, then the exact height from a contact
+        // (an octile distance; any contact gives the same one) and its float, then `done`.
+        // Division by `pw` as a multiply and shift (see below).
+        let magic = (1u128 << 52).div_ceil(pwu as u128);
+        let ph = g.ph as i64;
+        let bias = ph * pwu as i64 + pwu as i64 / 2;
+        for j in 0..g.h {
+            let r = row(j);
+            // The masks from the floats carried along the scans for this row and the final
+            // ones above: both are within 5e-7 of exact, so the decisions are the same.
+            parent_masks(&value, r, w, &up, &mut mask);
+            for (i, &m) in mask.iter().enumerate() {
+                let p = r + i;
                 if !free(p) {
                     continue;
                 }
-                // The final float (the coefficients' value); the UPPER neighbours have theirs.
-                let vp = exact[p].value();
-                value[p] = vp;
-                let at = |o: isize| (p as isize + o) as usize;
-                // A neighbour is never closer than `vp` less its link (the triangle
-                // inequality), so "within PARENT_TOL" needs no absolute value.
-                let thr = vp + PARENT_TOL;
-                let mut m = 0u8;
-                for (k, &o) in up.iter().enumerate() {
-                    m |= ((value[at(o)] + LINK8[k] < thr) as u8) << k;
-                }
                 c.pass_mask(p, &up, m, true, &mut parents, &mut scratch);
+                let cv = c.ct[p];
+                let q = if cv & FLAG == 0 { cv } else { c.pool[(cv & !FLAG) as usize + 1] } as i64;
+                let d = q - p as i64;
+                // The row offset `dy` is `d / pw` rounded: |dx| <= the height <= (w + 1) / 2,
+                // so `d + bias` divided by `pw` is `dy + ph` plus a fraction at least `1 / pw`
+                // from either integer, which the multiply-shift (error below 2^-21 for
+                // `d + bias < 2^31`) cannot cross.
+                let dy = (((d + bias) as u128 * magic) >> 52) as i64 - ph;
+                let (ax, ay) = ((d - dy * pw as i64).abs(), dy.abs());
+                let (hi, lo) = (ax.max(ay) as i32, ax.min(ay) as i32);
+                let e = crate::arith::Exact::new(hi - lo, lo, 0);
+                exact[p] = e;
+                value[p] = e.value();
                 done.done(&c, p);
             }
         }
@@ -502,42 +530,36 @@ const LINK8: [f64; 4] = [1.0, crate::arith::SQRT2, 1.0, crate::arith::SQRT2];
 /// [`Contacts::scans8`]): 2e-6 is 4 times the float error and under a third of the gap.
 const PARENT_TOL: f64 = 2e-6;
 
-/// `relax8` of `skel1` with the link lengths as constants, starting from `init` (infinity
-/// in the forward scan, the cell's float in the backward one); returns the mask of the
-/// links along which the cell's (new) height is reached, which is the mask of its parents
-/// when the neighbours along `offs` are final.
+/// The lesser of two heights (never NaN): one `minsd`, where `f64::min`'s NaN handling
+/// costs three instructions on the scans' dependency chain.
 #[inline(always)]
-fn relax8c(
-    exact: &mut [crate::arith::Exact],
-    value: &mut [f64],
-    p: usize,
-    offs: &[isize; 4],
-    init: f64,
-) -> u8 {
-    let at = |o: isize| (p as isize + o) as usize;
-    let (lo, hi) = (offs.iter().min().unwrap_or(&0), offs.iter().max().unwrap_or(&0));
-    assert!(at(*lo) < value.len() && at(*hi) < value.len());
-    // SAFETY: the four neighbours are in bounds (asserted just above; the padding ring
-    // guarantees it for every image cell).
-    let v = |o: isize| unsafe { *value.get_unchecked(at(o)) };
-    let c = [v(offs[0]) + LINK8[0], v(offs[1]) + LINK8[1], v(offs[2]) + LINK8[2], v(offs[3]) + LINK8[3]];
-    let bv = init.min(c[0]).min(c[1]).min(c[2]).min(c[3]);
-    // The candidates equal to the least height (decided within PARENT_TOL, which is exact;
-    // no candidate is below `bv`, so no absolute value is needed). Any of them gives the
-    // same coefficients, since `a + b*sqrt2` represents a number uniquely; when `init` ties
-    // with a candidate the coefficients are rewritten with equal ones.
-    let thr = bv + PARENT_TOL;
-    let m = (c[0] < thr) as u8
-        | ((c[1] < thr) as u8) << 1
-        | ((c[2] < thr) as u8) << 2
-        | ((c[3] < thr) as u8) << 3;
-    if m != 0 {
-        let k = m.trailing_zeros() as usize;
-        // SAFETY: in bounds, as asserted above.
-        let e = unsafe { *exact.get_unchecked(at(offs[k])) };
-        let diag = (k & 1) as i32;
-        exact[p] = crate::arith::Exact::new(e.a + 1 - diag, e.b + diag, e.c);
+fn fmin(a: f64, b: f64) -> f64 {
+    if a < b {
+        a
+    } else {
+        b
     }
-    value[p] = bv;
-    m
+}
+
+/// The masks of the parents of the free cells of the row starting at `r` (`w` cells) along
+/// the links `offs` (UPPER or LOWER, in that order), from the floats: bit `k` is set when
+/// the neighbour along `offs[k]` plus the link's length is the cell's height (within
+/// [`PARENT_TOL`], which is exact; a neighbour is never closer than the height less its link,
+/// so no absolute value is needed).
+#[inline(always)]
+fn parent_masks(value: &[f64], r: usize, w: usize, offs: &[isize; 4], mask: &mut [u8]) {
+    let at = |o: isize| (r as isize + o) as usize;
+    let lo = offs.iter().map(|&o| at(o)).min().expect("four links");
+    let hi = offs.iter().map(|&o| at(o)).max().expect("four links") + w;
+    let v = &value[lo.min(r)..hi.max(r + w)];
+    let base = lo.min(r);
+    let n: [&[f64]; 4] = offs.map(|o| &v[at(o) - base..at(o) - base + w]);
+    let here = &v[r - base..r - base + w];
+    for i in 0..w {
+        let thr = here[i] + PARENT_TOL;
+        mask[i] = (n[0][i] + LINK8[0] < thr) as u8
+            | ((n[1][i] + LINK8[1] < thr) as u8) << 1
+            | ((n[2][i] + LINK8[2] < thr) as u8) << 2
+            | ((n[3][i] + LINK8[3] < thr) as u8) << 3;
+    }
 }

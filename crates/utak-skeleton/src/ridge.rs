@@ -145,56 +145,71 @@ pub(crate) fn coarse_state(
 ) -> Vec<u8> {
     let table = simple();
     let n = g.labels.len();
-    let pw = g.pw;
-    let mut st = crate::pool::take(n, 0u8);
+    let (pw, w) = (g.pw, g.w);
     let pad = crate::grid::PAD;
-    let rows = || (0..g.h).map(|j| (j + pad) * pw + pad).map(|r| r..r + g.w);
+    let row = |j: usize| (j + pad) * pw + pad;
+    // Every byte is written: the image cells row by row, the ring here.
+    let mut st = crate::pool::take_stale::<u8>(n);
+    crate::grid::fill_ring(&mut st, pw, g.ph, 0);
     // Read only where written (the free cells that are not anchors).
     let mut bucket = crate::pool::take_stale::<u16>(n);
     // Grown to the highest bucket met (rarely more than a few hundred), rather than all
-    // 2^16 buckets zeroed and scanned on every call.
-    let mut counts = vec![0u32; 256];
-    // One raster pass: a cell's anchor marks come from itself, its west and its north
-    // neighbours, all seen by the time it is counted.
-    for r in rows() {
-        for p in r {
-            if g.labels[p] != 0 {
-                continue;
-            }
-            st[p] |= IN | if cells[p] { ANCHOR } else { 0 };
-            if let Some(rp) = pts {
-                if rp.east[p] {
-                    st[p] |= ANCHOR;
-                    st[p + 1] |= ANCHOR;
+    // 2^16 buckets zeroed and scanned on every call; four tallies, by column, so that a run
+    // of equal buckets does not wait on one counter's store.
+    let mut counts = [vec![0u32; 256], vec![0u32; 256], vec![0u32; 256], vec![0u32; 256]];
+    let none = vec![false; if pts.is_some() { 0 } else { n }];
+    let (east, south) = pts.map_or((&none, &none), |r| (&r.east, &r.south));
+    for j in 0..g.h {
+        let r = row(j);
+        // A free cell is an anchor when it is a ridge cell or either cell of a constructed
+        // point: east of it or of its west neighbour, south of it or of its north one.
+        let (lab, cl) = (&g.labels[r..r + w], &cells[r..r + w]);
+        let (e, e1) = (&east[r..r + w], &east[r - 1..r - 1 + w]);
+        let (so, s1) = (&south[r..r + w], &south[r - pw..r - pw + w]);
+        let out = &mut st[r..r + w];
+        for i in 0..w {
+            let anchor = cl[i] | e[i] | e1[i] | so[i] | s1[i];
+            out[i] = if lab[i] == 0 { IN | (anchor as u8) * ANCHOR } else { 0 };
+        }
+        let v = &h.value[r..r + w];
+        let bk = &mut bucket[r..r + w];
+        for i in 0..w {
+            bk[i] = (4.0 * v[i]).min(u16::MAX as f64) as u16;
+        }
+        for i in 0..w {
+            if out[i] == IN {
+                let (b, c) = (bk[i] as usize, &mut counts[i & 3]);
+                if b >= c.len() {
+                    c.resize(b + 1, 0);
                 }
-                if rp.south[p] {
-                    st[p] |= ANCHOR;
-                    st[p + pw] |= ANCHOR;
-                }
-            }
-            if st[p] & ANCHOR == 0 {
-                let b = (4.0 * h.value[p]).min(u16::MAX as f64) as u16;
-                bucket[p] = b;
-                if b as usize >= counts.len() {
-                    counts.resize(b as usize + 1, 0);
-                }
-                counts[b as usize] += 1;
+                c[b] += 1;
             }
         }
     }
-    let nb = counts.iter().rposition(|&c| c > 0).map_or(0, |b| b + 1);
+    let nb = counts.iter().map(|c| c.iter().rposition(|&x| x > 0).map_or(0, |b| b + 1)).max().unwrap_or(0);
     let mut start = vec![0u32; nb + 1];
     for b in 0..nb {
-        start[b + 1] = start[b] + counts[b];
+        let c: u32 = counts.iter().map(|c| c.get(b).copied().unwrap_or(0)).sum();
+        start[b + 1] = start[b] + c;
     }
     let mut fill = start.clone();
     let mut order = crate::pool::take_stale::<u32>(start[nb] as usize);
-    for r in rows() {
-        for p in r {
-            if st[p] & (IN | ANCHOR) == IN {
+    // The next slot of the current run's bucket stays in a register while the bucket
+    // repeats (it does along rows parallel to a wall).
+    let (mut cur, mut at) = (usize::MAX, 0u32);
+    for j in 0..g.h {
+        let r = row(j);
+        for p in r..r + w {
+            if st[p] == IN {
                 let b = bucket[p] as usize;
-                order[fill[b] as usize] = p as u32;
-                fill[b] += 1;
+                if b != cur {
+                    if cur != usize::MAX {
+                        fill[cur] = at;
+                    }
+                    (cur, at) = (b, fill[b]);
+                }
+                order[at as usize] = p as u32;
+                at += 1;
             }
         }
     }

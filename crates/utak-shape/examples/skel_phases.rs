@@ -17,6 +17,9 @@ fn main() {
     lap("grid", &t);
     let (hs, cs, r, p) = RidgePoints::scans(&grid, Connectivity::C8);
     lap("scans", &t);
+    let multi = grid.interior().filter(|&q| grid.is_free(q) && cs.count(q) > 1).count();
+    let free = grid.interior().filter(|&q| grid.is_free(q)).count();
+    eprintln!("cells with several contacts: {multi} of {free} free; ridge cells {}, constructed points {}", r.iter().filter(|&&x| x).count(), p.count());
     let mut hg = ridge::HalfGrid::new(&grid);
     let band = ridge::coarse(&grid, &hs, &r, Some(&p));
     lap("coarse", &t);
@@ -33,5 +36,18 @@ fn main() {
     let t = std::time::Instant::now();
     let (g2, p2) = utak_skeleton::prune::prune(&sk, 4.0);
     lap("prune", &t);
-    eprintln!("graph {} -> {} vertices, pathgraph {} -> {} edges ({})", sk.graph.len(), g2.len(), pg.edges.len(), p2.edges.len(), p2.vertices.len());
+    let (sk_edges, sk_len) = (pg.edges.len(), sk.graph.len());
+    drop((sk, pg));
+    let mut pruned = None;
+    for _ in 0..2 {
+        // Twice: the second run reuses the buffers of the first (`utak_skeleton::pool`).
+        drop(pruned.take());
+        let t = std::time::Instant::now();
+        pruned = Some(utak_skeleton::Skeleton::compute_pruned(Grid::from_labels(&labels, w, h).unwrap(), utak_skeleton::Options::default(), 4.0));
+        lap("compute_pruned (whole job, pruned)", &t);
+    }
+    let pruned = pruned.expect("computed");
+    assert_eq!(pruned.pathgraph.edges, p2.edges);
+    assert_eq!(pruned.graph.pos, g2.pos);
+    eprintln!("graph {} -> {} vertices, pathgraph {} -> {} edges ({})", sk_len, g2.len(), sk_edges, p2.edges.len(), p2.vertices.len());
 }

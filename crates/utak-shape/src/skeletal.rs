@@ -44,12 +44,9 @@ pub trait Skeletal: Send + Sync {
 /// ```
 #[derive(Clone, Debug)]
 pub struct ThesisSkeleton {
-    /// The skeleton itself, unpruned: heights, contacts, ridge points, graph, pathgraph.
+    /// The skeleton itself: heights, contacts, ridge points, and the graph and pathgraph
+    /// pruned at [`ThesisSkeleton::bay`] ([`utak_skeleton::Skeleton::compute_pruned`]).
     pub skeleton: utak_skeleton::Skeleton,
-    /// The skeletal graph after pruning (the unpruned one is `skeleton.graph`).
-    pub graph: SkeletalGraph,
-    /// The pathgraph after pruning.
-    pub pathgraph: PathGraph,
     /// The bay size it was pruned with (`None`: not pruned).
     pub bay: Option<f64>,
     mask: Vec<bool>,
@@ -77,8 +74,8 @@ impl ThesisSkeleton {
     /// let scr = Screen::from_polygons(&[("box".into(), b)], Window::bounds(0.0, 0.0, 40.0, 34.0, 1.0)).unwrap();
     /// let raw = ThesisSkeleton::with_bay(&scr, None).unwrap();
     /// let pruned = ThesisSkeleton::new(&scr).unwrap();
-    /// assert!(pruned.pathgraph.edges.len() < raw.pathgraph.edges.len());
-    /// assert_eq!(pruned.graph.cycles(), 1);          // still one way round each side
+    /// assert!(pruned.pathgraph().edges.len() < raw.pathgraph().edges.len());
+    /// assert_eq!(pruned.graph().cycles(), 1);          // still one way round each side
     /// ```
     pub fn with_bay(scr: &Screen, bay: Option<f64>) -> crate::Result<ThesisSkeleton> {
         if let Some(b) = bay {
@@ -89,22 +86,33 @@ impl ThesisSkeleton {
         let (w, h) = (scr.width(), scr.height());
         let (cells, sets) = scr.label_sets();
         let labels: Vec<i32> = cells.iter().map(|&c| if c == 0 { 0 } else { sets[c as usize][0] as i32 + 1 }).collect();
-        let sk = utak_skeleton::Skeleton::compute_labels(&labels, w, h, utak_skeleton::Options::default()).map_err(crate::ShapeError)?;
-        let (graph, pathgraph) = match bay {
-            Some(b) => utak_skeleton::prune::prune(&sk, b),
-            None => (sk.graph.clone(), sk.pathgraph.clone()),
+        let grid = utak_skeleton::grid::Grid::from_labels(&labels, w, h).map_err(crate::ShapeError)?;
+        let o = utak_skeleton::Options::default();
+        let sk = match bay {
+            Some(b) => utak_skeleton::Skeleton::compute_pruned(grid, o, b),
+            None => utak_skeleton::Skeleton::compute(grid, o),
         };
         let mut mask = vec![false; w * h];
         // Each vertex marks the cell it rounds to: graph neighbours are at most about half a
         // cell apart, so their cells stay 8-adjacent and the mask stays connected.
-        for p in &graph.pos {
+        for p in &sk.graph.pos {
             let (i, j) = (p[0].round(), p[1].round());
             if i >= 0.0 && j >= 0.0 && (i as usize) < w && (j as usize) < h {
                 let c = j as usize * w + i as usize;
                 mask[c] = scr.is_free(c);
             }
         }
-        Ok(ThesisSkeleton { skeleton: sk, graph, pathgraph, bay, mask, w, h })
+        Ok(ThesisSkeleton { skeleton: sk, bay, mask, w, h })
+    }
+
+    /// The skeletal graph (pruned unless the bay size is `None`).
+    pub fn graph(&self) -> &SkeletalGraph {
+        &self.skeleton.graph
+    }
+
+    /// The pathgraph (pruned unless the bay size is `None`).
+    pub fn pathgraph(&self) -> &PathGraph {
+        &self.skeleton.pathgraph
     }
 
     /// The skeletal mask, row-major.

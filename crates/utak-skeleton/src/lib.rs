@@ -154,6 +154,29 @@ impl Skeleton {
     /// assert_eq!(sk.height(0, 0), 1.0);
     /// ```
     pub fn compute(grid: Grid, o: Options) -> Skeleton {
+        Skeleton::compute_with(grid, o, None)
+    }
+
+    /// [`Skeleton::compute`] with the graph and pathgraph pruned at bay size `bay` (V.2.7):
+    /// the same as [`prune::prune`] on the full skeleton, without ever finding the sides of
+    /// the raw pathgraph's edges (on a cluttered image the raw graph is ten times the pruned
+    /// one, and most of its edges are the branches that go).
+    ///
+    /// ```
+    /// use utak_skeleton::{Skeleton, Options, grid::Grid, prune::prune};
+    /// let mut img = vec![0; 21 * 11];
+    /// for i in 0..21 { img[i] = 1; }
+    /// img[10] = 0; // a one-cell notch in the north wall
+    /// let full = Skeleton::compute_labels(&img, 21, 11, Options::default()).unwrap();
+    /// let pruned = Skeleton::compute_pruned(Grid::from_labels(&img, 21, 11).unwrap(), Options::default(), 2.0);
+    /// let (_, pg) = prune(&full, 2.0);
+    /// assert_eq!(pruned.pathgraph.edges, pg.edges);
+    /// ```
+    pub fn compute_pruned(grid: Grid, o: Options, bay: f64) -> Skeleton {
+        Skeleton::compute_with(grid, o, Some(bay))
+    }
+
+    fn compute_with(grid: Grid, o: Options, bay: Option<f64>) -> Skeleton {
         let serial = !o.parallel && o.connectivity != Connectivity::Euclidean;
         let (heights, contacts, fused) = if serial && o.algorithm != Algorithm::Skel1 {
             let (h, c, r, p) = RidgePoints::scans(&grid, o.connectivity);
@@ -189,9 +212,16 @@ impl Skeleton {
         hg.mark_by(&grid, |p| band[p] & ridge::IN != 0, &ridge, points.as_ref());
         pool::give(band);
         hg.thin(&grid, &heights);
-        let graph = SkeletalGraph::from_half_grid(&hg, &grid, &heights);
+        let mut graph = SkeletalGraph::from_half_grid(&hg, &grid, &heights);
         let half_w = hg.w;
         drop(hg);
+        if let Some(bay) = bay {
+            let raw = PathGraph::chains_only(&graph, half_w, &grid, &contacts);
+            let parts = prune::Parts { half_w, grid: &grid, contacts: &contacts };
+            if let Some(g) = prune::prune_rounds(&graph, &raw, &parts, bay) {
+                graph = g;
+            }
+        }
         let pathgraph = PathGraph::build(&graph, half_w, &grid, &contacts);
         Skeleton { grid, options: o, heights, contacts, ridge, points, half_w, graph, pathgraph }
     }

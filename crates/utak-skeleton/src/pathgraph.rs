@@ -67,6 +67,17 @@ pub(crate) fn adjacency(gr: &SkeletalGraph) -> (Vec<u32>, Vec<(u32, u32)>) {
 impl PathGraph {
     /// Build the pathgraph of `gr` (whose points index a half-grid of width `half_w`).
     pub fn build(gr: &SkeletalGraph, half_w: usize, g: &Grid, c: &Contacts) -> PathGraph {
+        PathGraph::build_with(gr, half_w, g, c, true)
+    }
+
+    /// The pathgraph's vertices, edges, lengths and chains without the objects on either
+    /// side (every `left_of` and `right_of` empty): what pruning needs between its rounds,
+    /// at a fraction of the cost on a large raw graph.
+    pub(crate) fn chains_only(gr: &SkeletalGraph, half_w: usize, g: &Grid, c: &Contacts) -> PathGraph {
+        PathGraph::build_with(gr, half_w, g, c, false)
+    }
+
+    fn build_with(gr: &SkeletalGraph, half_w: usize, g: &Grid, c: &Contacts, with_sides: bool) -> PathGraph {
         let n = gr.len();
         let (start, adj) = adjacency(gr);
         let deg = |v: usize| start[v + 1] - start[v];
@@ -116,12 +127,14 @@ impl PathGraph {
                 let (a, b) = (pv[v0], pv[*chain.last().unwrap() as usize]);
                 pg.edges.push([a, b]);
                 pg.length.push(len);
-                let (l, r) = sides(gr, chain, half_w, g, c);
                 pg.chain.extend_from_slice(chain);
                 pg.chain_start.push(pg.chain.len() as u32);
-                pg.left.extend(l);
+                if with_sides {
+                    let (l, r) = sides(gr, chain, half_w, g, c);
+                    pg.left.extend(l);
+                    pg.right.extend(r);
+                }
                 pg.left_start.push(pg.left.len() as u32);
-                pg.right.extend(r);
                 pg.right_start.push(pg.right.len() as u32);
             }
         };

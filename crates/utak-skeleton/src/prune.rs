@@ -31,11 +31,37 @@ use crate::Skeleton;
 /// assert_eq!(g.cycles(), sk.graph.cycles());
 /// ```
 pub fn prune(sk: &Skeleton, bay: f64) -> (SkeletalGraph, PathGraph) {
-    let mut gr = sk.graph.clone();
-    let mut pg = sk.pathgraph.clone();
+    let parts = Parts { half_w: sk.half_w, grid: &sk.grid, contacts: &sk.contacts };
+    match prune_rounds(&sk.graph, &sk.pathgraph, &parts, bay) {
+        None => (sk.graph.clone(), sk.pathgraph.clone()),
+        Some(g) => {
+            let pg = PathGraph::build(&g, sk.half_w, &sk.grid, &sk.contacts);
+            (g, pg)
+        }
+    }
+}
+
+/// What pruning reads besides the graph: the half-grid's width, the grid, the contacts.
+pub(crate) struct Parts<'a> {
+    pub(crate) half_w: usize,
+    pub(crate) grid: &'a crate::grid::Grid,
+    pub(crate) contacts: &'a crate::contact::Contacts,
+}
+
+/// The rounds of pruning on `graph` and its pathgraph `pg0` (whose sides are not read, so
+/// it may come from [`PathGraph::chains_only`]): the pruned graph, or `None` when no branch
+/// qualifies. The pathgraphs of later rounds carry chains only; the caller builds the final
+/// one.
+pub(crate) fn prune_rounds(graph: &SkeletalGraph, pg0: &PathGraph, parts: &Parts<'_>, bay: f64) -> Option<SkeletalGraph> {
     let bay2 = bay * bay;
-    let mut sets: Vec<Vec<u32>> = Vec::new();
+    let (grid, contacts, half_w) = (parts.grid, parts.contacts, parts.half_w);
+    // The first round reads the given graph; only a round that removes something makes a
+    // new one (the unpruned graph of a cluttered image has millions of vertices).
+    let mut owned: Option<(SkeletalGraph, PathGraph)> = None;
+    // The contact sets of a branch's vertices, flat: set `i` is `flat[off[i]..off[i + 1]]`.
+    let (mut flat, mut off, mut all, mut one) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     loop {
+        let (gr, pg) = owned.as_ref().map_or((graph, pg0), |(g, p)| (g, p));
         let mut pdeg = vec![0u32; pg.vertices.len()];
         for e in &pg.edges {
             pdeg[e[0] as usize] += 1;
@@ -46,51 +72,66 @@ pub fn prune(sk: &Skeleton, bay: f64) -> (SkeletalGraph, PathGraph) {
         for k in 0..pg.edges.len() {
             let [a, b] = pg.edges[k];
             let (da, db) = (pdeg[a as usize], pdeg[b as usize]);
-            let mut chain: Vec<u32> = pg.chain_of(k).to_vec();
-            if da == 1 && db >= 3 {
-                chain.reverse();
-            } else if !(db == 1 && da >= 3) {
+            let chain = pg.chain_of(k);
+            // From the junction to the end: `at(i)` is the i-th vertex on that way.
+            let from_b = if da == 1 && db >= 3 {
+                true
+            } else if db == 1 && da >= 3 {
+                false
+            } else {
                 continue;
-            }
-            let tip = *chain.last().expect("a chain has two ends") as usize;
+            };
+            let at = |i: usize| if from_b { chain[chain.len() - 1 - i] } else { chain[i] } as usize;
+            let tip = at(chain.len() - 1);
             if gr.quench[tip] > 1.0 + 1e-9 {
                 continue;
             }
-            sets.clear();
-            for &v in &chain[1..] {
-                let mut s = Vec::new();
-                gr.contacts_of(v as usize, sk.half_w, &sk.grid, &sk.contacts, &mut s);
-                sets.push(s);
+            flat.clear();
+            off.clear();
+            off.push(0);
+            for i in 1..chain.len() {
+                gr.contacts_of(at(i), half_w, grid, contacts, &mut one);
+                flat.extend_from_slice(&one);
+                off.push(flat.len());
             }
-            let coords = |c: u32| sk.grid.coords(c as usize);
+            let sets = (0..chain.len() - 1).map(|i| &flat[off[i]..off[i + 1]]);
+            let coords = |c: u32| grid.coords(c as usize);
             let d2 = |a: u32, b: u32| {
                 let ((ax, ay), (bx, by)) = (coords(a), coords(b));
                 ((ax - bx).pow(2) + (ay - by).pow(2)) as f64
             };
-            let mut all: Vec<u32> = sets.iter().flatten().copied().collect();
+            all.clear();
+            all.extend_from_slice(&flat);
             all.sort_unstable();
             all.dedup();
             let rule1 = all.iter().all(|&x| all.iter().all(|&y| d2(x, y) <= bay2 + 1e-9));
-            let rule2 = sets[0].iter().any(|&c| {
-                if !sets.iter().all(|s| s.binary_search(&c).is_ok()) {
-                    return false;
-                }
-                let spread: Vec<f64> =
-                    sets.iter().map(|s| s.iter().map(|&o| d2(c, o)).fold(0.0, f64::max)).collect();
-                spread.windows(2).all(|w| w[1] <= w[0])
-            });
-            if rule1 || rule2 {
-                for &v in &chain[1..] {
-                    remove[v as usize] = true;
+            let rule2 = || {
+                flat[off[0]..off[1]].iter().any(|&c| {
+                    if !sets.clone().all(|s| s.binary_search(&c).is_ok()) {
+                        return false;
+                    }
+                    let spread = sets.clone().map(|s| s.iter().map(|&o| d2(c, o)).fold(0.0, f64::max));
+                    let mut last = f64::INFINITY;
+                    spread.into_iter().all(|x| {
+                        let ok = x <= last;
+                        last = x;
+                        ok
+                    })
+                })
+            };
+            if rule1 || rule2() {
+                for i in 1..chain.len() {
+                    remove[at(i)] = true;
                 }
                 any = true;
             }
         }
         if !any {
-            return (gr, pg);
+            return owned.map(|(g, _)| g);
         }
-        gr = without(&gr, &remove);
-        pg = PathGraph::build(&gr, sk.half_w, &sk.grid, &sk.contacts);
+        let g2 = without(gr, &remove);
+        let p2 = PathGraph::chains_only(&g2, half_w, grid, contacts);
+        owned = Some((g2, p2));
     }
 }
 

@@ -12,9 +12,9 @@ fn pruning_keeps_the_topology_and_drops_most_branches() {
         let scr = screen(&objs, 60.0, 2.0);
         let raw = ThesisSkeleton::with_bay(&scr, None).unwrap();
         let sk = ThesisSkeleton::new(&scr).unwrap();
-        assert_eq!(sk.graph.components(), raw.graph.components(), "seed {seed}");
-        assert_eq!(sk.graph.cycles(), raw.graph.cycles(), "seed {seed}");
-        let (a, b) = (sk.pathgraph.edges.len(), raw.pathgraph.edges.len());
+        assert_eq!(sk.graph().components(), raw.graph().components(), "seed {seed}");
+        assert_eq!(sk.graph().cycles(), raw.graph().cycles(), "seed {seed}");
+        let (a, b) = (sk.pathgraph().edges.len(), raw.pathgraph().edges.len());
         assert!(3 * a <= b, "seed {seed}: pruning left {a} of {b} pathgraph edges");
     }
 }

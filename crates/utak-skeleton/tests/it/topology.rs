@@ -58,6 +58,14 @@ fn pruning_keeps_topology_and_only_removes_branches() {
             for p in &g.pos {
                 assert!(sk.graph.pos.contains(p));
             }
+            // Pruning inside the computation (no sides for the raw pathgraph) is the same.
+            let grid = utak_skeleton::grid::Grid::from_labels(&im.labels, im.w, im.h).unwrap();
+            let inside = Skeleton::compute_pruned(grid, Options::default(), bay);
+            assert_eq!(inside.graph.pos, g.pos, "seed {seed} bay {bay}");
+            assert_eq!(inside.graph.edges, g.edges, "seed {seed} bay {bay}");
+            assert_eq!(inside.pathgraph.edges, pg.edges, "seed {seed} bay {bay}");
+            assert_eq!(inside.pathgraph.chain, pg.chain, "seed {seed} bay {bay}");
+            assert_eq!((&inside.pathgraph.left, &inside.pathgraph.right), (&pg.left, &pg.right), "seed {seed} bay {bay}");
         }
     }
 }

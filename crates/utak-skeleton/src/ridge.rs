@@ -364,7 +364,7 @@ impl HalfGrid {
     /// Thin the free points down to the skeleton, as the module documentation describes.
     pub fn thin(&mut self, g: &Grid, h: &Heights) {
         let table = simple();
-        let (buckets, counts, mut anchors) = self.buckets(g, h);
+        let (buckets, counts, anchors) = self.buckets(g, h);
         let nb = counts.iter().rposition(|&c| c > 0).map_or(0, |b| b + 1);
         let mut start = vec![0u32; nb + 1];
         for b in 0..nb {
@@ -389,8 +389,23 @@ impl HalfGrid {
             self.drain(table, false, &mut queue);
         }
         drop(order);
-        anchors.sort_unstable();
-        for &(_, x) in &anchors {
+        // The anchors by bucket, and in raster order within one (they come in raster order):
+        // a stable counting sort, the order of sorting the pairs.
+        let nk = anchors.iter().map(|&(k, _)| k as usize + 1).max().unwrap_or(0);
+        let mut at = vec![0u32; nk + 1];
+        for &(k, _) in &anchors {
+            at[k as usize + 1] += 1;
+        }
+        for k in 0..nk {
+            at[k + 1] += at[k];
+        }
+        let mut sorted = vec![0u32; anchors.len()];
+        for &(k, x) in &anchors {
+            sorted[at[k as usize] as usize] = x;
+            at[k as usize] += 1;
+        }
+        drop(anchors);
+        for &x in &sorted {
             self.visit(x as usize, table, true, &mut queue);
             self.drain(table, true, &mut queue);
         }
@@ -398,7 +413,8 @@ impl HalfGrid {
 
     /// `floor(key4)` of every point, saturated at `u16::MAX` (the order of removal among
     /// points more than 16383 cells high is then by raster position only), with the number
-    /// of free non-anchor points per bucket and the anchors with their buckets.
+    /// of free non-anchor points per bucket and the anchors with their buckets, in raster
+    /// order of the half-grid.
     #[allow(clippy::type_complexity)]
     fn buckets(&self, g: &Grid, h: &Heights) -> (Vec<u16>, Vec<u32>, Vec<(u16, u32)>) {
         // Read only at the points of the band, which are all written here.
@@ -406,6 +422,8 @@ impl HalfGrid {
         // Grown to the highest bucket met, as in `coarse_state`.
         let mut counts = vec![0u32; 256];
         let mut anchors = Vec::new();
+        // The anchors of the half-grid row below the cells' row, appended after it.
+        let mut lower = Vec::new();
         let v = &h.value;
         let q = |k: f64| k.min(u16::MAX as f64) as u16;
         for py in 1..g.ph - 1 {
@@ -425,12 +443,12 @@ impl HalfGrid {
                     (x + self.w, q(2.0 * (a + c))),
                     (x + self.w + 1, q(a + b + c + d)),
                 ];
-                for (y, k) in keys {
+                for (i, (y, k)) in keys.into_iter().enumerate() {
                     let s = self.state[y];
                     if s & IN != 0 {
                         out[y] = k;
                         if s & ANCHOR != 0 {
-                            anchors.push((k, y as u32));
+                            if i < 2 { &mut anchors } else { &mut lower }.push((k, y as u32));
                         } else {
                             if k as usize >= counts.len() {
                                 counts.resize(k as usize + 1, 0);
@@ -440,6 +458,7 @@ impl HalfGrid {
                     }
                 }
             }
+            anchors.append(&mut lower);
         }
         (out, counts, anchors)
     }

@@ -249,3 +249,47 @@ def test_left_and_right_follow_the_chain_direction() -> None:
         assert pg.inter_object[k]
         checked += 1
     assert checked >= 1
+
+
+def _everything(sk: utak.Skeleton) -> tuple:
+    g = sk.graph.to_networkx()
+    p = sk.pathgraph.to_networkx()
+    return (
+        sk.height.tobytes(),
+        sk.height_exact.tobytes(),
+        sk.ridge_points.tobytes(),
+        sorted(g.nodes(data="pos")),
+        sorted(g.edges()),
+        sorted((a, b, d["length"]) for a, b, d in p.edges(data=True)),
+    )
+
+
+def test_reused_buffers_give_the_same_skeleton() -> None:
+    """A skeleton computed in the buffers an earlier, different one left (larger and smaller
+    images, other obstacles) equals the one computed in fresh memory."""
+    rng = np.random.default_rng(5)
+    images = []
+    for n in (90, 40, 64):
+        img = np.zeros((n, n + 7), dtype=np.int32)
+        for k in range(6):
+            y, x = rng.integers(0, n - 8, 2)
+            img[y : y + 6, x : x + 9] = k + 1
+        images.append(img)
+    old = utak.skel.set_buffer_limit(0)
+    try:
+        utak.skel.release_buffers()
+        fresh = [_everything(utak.skeleton(img)) for img in images]
+        assert utak.skel.buffers_held() == 0
+    finally:
+        utak.skel.set_buffer_limit(old)
+    for _ in range(2):
+        reused = [_everything(utak.skeleton(img)) for img in images]
+        assert utak.skel.buffers_held() > 0
+        assert reused == fresh
+    utak.skel.release_buffers()
+    assert utak.skel.buffers_held() == 0
+
+
+def test_buffer_limit_is_checked() -> None:
+    with pytest.raises(ValueError, match="nbytes"):
+        utak.skel.set_buffer_limit(-1)

@@ -237,8 +237,31 @@ impl PySkeleton {
     }
 }
 
+/// Free the skeleton buffers this thread keeps for its next skeleton (`utak_skeleton::pool`).
+#[pyfunction]
+fn skeleton_release_buffers() {
+    utak_skeleton::pool::release();
+}
+
+/// Bytes of skeleton buffers this thread keeps.
+#[pyfunction]
+fn skeleton_buffers_held() -> usize {
+    utak_skeleton::pool::held()
+}
+
+/// Set the most bytes a thread keeps (0: keep none); returns the previous limit.
+#[pyfunction]
+fn skeleton_set_buffer_limit(nbytes: usize) -> usize {
+    let old = utak_skeleton::pool::limit();
+    utak_skeleton::pool::set_limit(nbytes);
+    old
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PySkeleton>()?;
     m.add_function(wrap_pyfunction!(skeleton_compute, m)?)?;
+    m.add_function(wrap_pyfunction!(skeleton_release_buffers, m)?)?;
+    m.add_function(wrap_pyfunction!(skeleton_buffers_held, m)?)?;
+    m.add_function(wrap_pyfunction!(skeleton_set_buffer_limit, m)?)?;
     Ok(())
 }

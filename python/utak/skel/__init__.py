@@ -5,6 +5,15 @@ The entry point is :func:`skeleton`; see ``docs/skeleton.md``.
 """
 
 from utak.skel.api import Skeleton, skeleton
+from utak.skel.buffers import buffers_held, release_buffers, set_buffer_limit
 from utak.skel.graphs import PathGraph, SkeletalGraph
 
-__all__ = ["PathGraph", "SkeletalGraph", "Skeleton", "skeleton"]
+__all__ = [
+    "PathGraph",
+    "SkeletalGraph",
+    "Skeleton",
+    "buffers_held",
+    "release_buffers",
+    "set_buffer_limit",
+    "skeleton",
+]

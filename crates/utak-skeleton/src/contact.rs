@@ -19,6 +19,10 @@ use crate::skel1::{links, offsets, Heights};
 pub(crate) trait CellDone {
     /// Handle free cell `p`.
     fn done(&mut self, c: &Contacts, p: usize);
+    /// Every cell of the image row starting at padded index `r` has been handled, and its
+    /// floats are final (the fused 8-connected scans only).
+    #[inline(always)]
+    fn row_done(&mut self, _value: &[f64], _r: usize) {}
 }
 
 impl<F: FnMut(&Contacts, usize)> CellDone for F {
@@ -135,7 +139,7 @@ impl Contacts {
         mut done: impl FnMut(&Contacts, usize),
     ) -> (Heights, Contacts) {
         if conn == Connectivity::C8 && g.w + g.h < (1 << 15) {
-            return Contacts::scans8(g, done);
+            return Contacts::scans8(g, &mut done);
         }
         let n = g.labels.len();
         let mut ct: Vec<u32> = (0..n as u32).collect();
@@ -181,7 +185,7 @@ impl Contacts {
     /// the octile distance to any of them (a nearest obstacle cell), which gives `a` and `b`
     /// and the final float. Pinned to the exact scans on thousands of images (tests); the
     /// contact pool's layout differs from theirs, its sets do not.
-    pub(crate) fn scans8(g: &Grid, mut done: impl CellDone) -> (Heights, Contacts) {
+    pub(crate) fn scans8(g: &Grid, done: &mut impl CellDone) -> (Heights, Contacts) {
         let n = g.labels.len();
         let (w, pwu) = (g.w, g.pw);
         let pw = pwu as isize;
@@ -292,6 +296,7 @@ impl Contacts {
                 value[p] = e.value();
                 done.done(&c, p);
             }
+            done.row_done(&value, r);
         }
         (Heights { exact, value }, c)
     }

@@ -178,8 +178,12 @@ impl Skeleton {
 
     fn compute_with(grid: Grid, o: Options, bay: Option<f64>) -> Skeleton {
         let serial = !o.parallel && o.connectivity != Connectivity::Euclidean;
+        // SKEL-3's scans also do the coarse pass's first stage (its anchors are SKEL-3's).
+        let mut rows = None;
         let (heights, contacts, fused) = if serial && o.algorithm != Algorithm::Skel1 {
-            let (h, c, r, p) = RidgePoints::scans(&grid, o.connectivity);
+            let skel3 = o.algorithm == Algorithm::Skel3;
+            let (h, c, r, p, b) = RidgePoints::scans_banded(&grid, o.connectivity, skel3);
+            rows = b;
             (h, c, Some((r, p)))
         } else if serial {
             let h = Heights::compute(&grid, o.connectivity);
@@ -208,7 +212,10 @@ impl Skeleton {
             }
         };
         let mut hg = HalfGrid::new(&grid);
-        let band = ridge::coarse_state(&grid, &heights, &ridge, points.as_ref());
+        let band = match rows {
+            Some(rows) => rows.finish(&grid),
+            None => ridge::coarse_state(&grid, &heights, &ridge, points.as_ref()),
+        };
         hg.mark_by(&grid, |p| band[p] & ridge::IN != 0, &ridge, points.as_ref());
         pool::give(band);
         hg.thin(&grid, &heights);

@@ -143,42 +143,76 @@ pub(crate) fn coarse_state(
     cells: &[bool],
     pts: Option<&RidgePoints>,
 ) -> Vec<u8> {
-    let table = simple();
-    let n = g.labels.len();
-    let (pw, w) = (g.pw, g.w);
+    let mut rows = CoarseRows::new(g);
+    let none = vec![false; if pts.is_some() { 0 } else { g.labels.len() }];
+    let (east, south) = pts.map_or((&none, &none), |r| (&r.east, &r.south));
     let pad = crate::grid::PAD;
-    let row = |j: usize| (j + pad) * pw + pad;
-    // Every byte is written: the image cells row by row, the ring here.
-    let mut st = crate::pool::take_stale::<u8>(n);
-    crate::grid::fill_ring(&mut st, pw, g.ph, 0);
-    // Read only where written (the free cells that are not anchors).
-    let mut bucket = crate::pool::take_stale::<u16>(n);
+    for j in 0..g.h {
+        rows.row(g, (j + pad) * g.pw + pad, cells, east, south, &h.value);
+    }
+    rows.finish(g)
+}
+
+/// The first stage of the coarse pass, a row at a time: each free cell's state (in the set,
+/// an anchor or not) and bucket (`floor(4 * height)`), and the number of free non-anchor
+/// cells per bucket. A row can be done as soon as its heights, its ridge cells and the
+/// constructed points on its four sides are final, so the fused 8-connected scans do it
+/// one row behind their last scan, on rows still in cache ([`CoarseRows::finish`] then
+/// removes the cells).
+pub(crate) struct CoarseRows {
+    st: Vec<u8>,
+    bucket: Vec<u16>,
     // Grown to the highest bucket met (rarely more than a few hundred), rather than all
     // 2^16 buckets zeroed and scanned on every call; four tallies, by column, so that a run
     // of equal buckets does not wait on one counter's store.
-    let mut counts = [vec![0u32; 256], vec![0u32; 256], vec![0u32; 256], vec![0u32; 256]];
-    let none = vec![false; if pts.is_some() { 0 } else { n }];
-    let (east, south) = pts.map_or((&none, &none), |r| (&r.east, &r.south));
-    for j in 0..g.h {
-        let r = row(j);
+    counts: [Vec<u32>; 4],
+}
+
+impl CoarseRows {
+    pub(crate) fn new(g: &Grid) -> CoarseRows {
+        // Every byte is written: the image cells row by row, the ring here.
+        let mut st = crate::pool::take_stale::<u8>(g.labels.len());
+        crate::grid::fill_ring(&mut st, g.pw, g.ph, 0);
+        // Read only where written (the free cells that are not anchors).
+        let bucket = crate::pool::take_stale::<u16>(g.labels.len());
+        CoarseRows {
+            st,
+            bucket,
+            counts: [vec![0u32; 256], vec![0u32; 256], vec![0u32; 256], vec![0u32; 256]],
+        }
+    }
+
+    /// The image row starting at padded index `r`; `east` and `south` are the constructed
+    /// points (all `false` without SKEL-3).
+    #[inline]
+    pub(crate) fn row(
+        &mut self,
+        g: &Grid,
+        r: usize,
+        cells: &[bool],
+        east: &[bool],
+        south: &[bool],
+        value: &[f64],
+    ) {
+        let (w, pw) = (g.w, g.pw);
         // A free cell is an anchor when it is a ridge cell or either cell of a constructed
         // point: east of it or of its west neighbour, south of it or of its north one.
         let (lab, cl) = (&g.labels[r..r + w], &cells[r..r + w]);
         let (e, e1) = (&east[r..r + w], &east[r - 1..r - 1 + w]);
         let (so, s1) = (&south[r..r + w], &south[r - pw..r - pw + w]);
-        let out = &mut st[r..r + w];
+        let out = &mut self.st[r..r + w];
         for i in 0..w {
             let anchor = cl[i] | e[i] | e1[i] | so[i] | s1[i];
-            out[i] = if lab[i] == 0 { IN | (anchor as u8) * ANCHOR } else { 0 };
+            out[i] = if lab[i] == 0 { IN | ((anchor as u8) * ANCHOR) } else { 0 };
         }
-        let v = &h.value[r..r + w];
-        let bk = &mut bucket[r..r + w];
+        let v = &value[r..r + w];
+        let bk = &mut self.bucket[r..r + w];
         for i in 0..w {
             bk[i] = (4.0 * v[i]).min(u16::MAX as f64) as u16;
         }
         for i in 0..w {
             if out[i] == IN {
-                let (b, c) = (bk[i] as usize, &mut counts[i & 3]);
+                let (b, c) = (bk[i] as usize, &mut self.counts[i & 3]);
                 if b >= c.len() {
                     c.resize(b + 1, 0);
                 }
@@ -186,50 +220,64 @@ pub(crate) fn coarse_state(
             }
         }
     }
-    let nb = counts.iter().map(|c| c.iter().rposition(|&x| x > 0).map_or(0, |b| b + 1)).max().unwrap_or(0);
-    let mut start = vec![0u32; nb + 1];
-    for b in 0..nb {
-        let c: u32 = counts.iter().map(|c| c.get(b).copied().unwrap_or(0)).sum();
-        start[b + 1] = start[b] + c;
-    }
-    let mut fill = start.clone();
-    let mut order = crate::pool::take_stale::<u32>(start[nb] as usize);
-    // The next slot of the current run's bucket stays in a register while the bucket
-    // repeats (it does along rows parallel to a wall).
-    let (mut cur, mut at) = (usize::MAX, 0u32);
-    for j in 0..g.h {
-        let r = row(j);
-        for p in r..r + w {
-            if st[p] == IN {
-                let b = bucket[p] as usize;
-                if b != cur {
-                    if cur != usize::MAX {
-                        fill[cur] = at;
+
+    /// Remove the cells, lowest bucket first; the state bytes of the cells (a cell is kept
+    /// when its [`IN`] bit is set).
+    pub(crate) fn finish(self, g: &Grid) -> Vec<u8> {
+        let CoarseRows { mut st, bucket, counts } = self;
+        let table = simple();
+        let (pw, w) = (g.pw, g.w);
+        let pad = crate::grid::PAD;
+        let row = |j: usize| (j + pad) * pw + pad;
+        let nb = counts
+            .iter()
+            .map(|c| c.iter().rposition(|&x| x > 0).map_or(0, |b| b + 1))
+            .max()
+            .unwrap_or(0);
+        let mut start = vec![0u32; nb + 1];
+        for b in 0..nb {
+            let c: u32 = counts.iter().map(|c| c.get(b).copied().unwrap_or(0)).sum();
+            start[b + 1] = start[b] + c;
+        }
+        let mut fill = start.clone();
+        let mut order = crate::pool::take_stale::<u32>(start[nb] as usize);
+        // The next slot of the current run's bucket stays in a register while the bucket
+        // repeats (it does along rows parallel to a wall).
+        let (mut cur, mut at) = (usize::MAX, 0u32);
+        for j in 0..g.h {
+            let r = row(j);
+            for p in r..r + w {
+                if st[p] == IN {
+                    let b = bucket[p] as usize;
+                    if b != cur {
+                        if cur != usize::MAX {
+                            fill[cur] = at;
+                        }
+                        (cur, at) = (b, fill[b]);
                     }
-                    (cur, at) = (b, fill[b]);
+                    order[at as usize] = p as u32;
+                    at += 1;
                 }
-                order[at as usize] = p as u32;
-                at += 1;
             }
         }
-    }
-    crate::pool::give(bucket);
-    let mut queue: Vec<u32> = Vec::new();
-    for b in 0..nb {
-        for &p in &order[start[b] as usize..start[b + 1] as usize] {
-            coarse_visit(&mut st, p as usize, pw, table, &mut queue);
+        crate::pool::give(bucket);
+        let mut queue: Vec<u32> = Vec::new();
+        for b in 0..nb {
+            for &p in &order[start[b] as usize..start[b + 1] as usize] {
+                coarse_visit(&mut st, p as usize, pw, table, &mut queue);
+            }
+            let mut head = 0;
+            while head < queue.len() {
+                let p = queue[head] as usize;
+                head += 1;
+                st[p] &= !QUEUED;
+                coarse_visit(&mut st, p, pw, table, &mut queue);
+            }
+            queue.clear();
         }
-        let mut head = 0;
-        while head < queue.len() {
-            let p = queue[head] as usize;
-            head += 1;
-            st[p] &= !QUEUED;
-            coarse_visit(&mut st, p, pw, table, &mut queue);
-        }
-        queue.clear();
+        crate::pool::give(order);
+        st
     }
-    crate::pool::give(order);
-    st
 }
 
 /// One step of [`coarse`]: remove cell `p` if it is simple, and queue its neighbours that
@@ -431,8 +479,10 @@ impl HalfGrid {
                 let p = py * g.pw + px;
                 let x = 2 * py * self.w + 2 * px;
                 // Only a kept cell has points of the band at or right/below it.
-                if self.state[x] & IN == 0 && self.state[x + 1] & IN == 0
-                    && self.state[x + self.w] & IN == 0 && self.state[x + self.w + 1] & IN == 0
+                if self.state[x] & IN == 0
+                    && self.state[x + 1] & IN == 0
+                    && self.state[x + self.w] & IN == 0
+                    && self.state[x + self.w + 1] & IN == 0
                 {
                     continue;
                 }
@@ -524,7 +574,9 @@ impl HalfGrid {
             }
         }
         let base = self.state.len() - tail.len();
-        out.extend(tail.iter().enumerate().filter(|(_, &s)| s & IN != 0).map(|(i, _)| (base + i) as u32));
+        out.extend(
+            tail.iter().enumerate().filter(|(_, &s)| s & IN != 0).map(|(i, _)| (base + i) as u32),
+        );
         out
     }
 

@@ -2,6 +2,7 @@
 //! not neighbourly; the skeleton is these points plus the cells with several contacts.
 use crate::contact::{neighbourly_cells, neighbourly_sets, Contacts};
 use crate::grid::Grid;
+use crate::ridge::CoarseRows;
 
 /// Whether the contact sets of cells `q` and `p` are not neighbourly; the common case, one
 /// contact on each side, without building slices. A function (not a closure) so that it is
@@ -23,6 +24,8 @@ struct PairTests<'a> {
     cells: &'a mut [bool],
     east: &'a mut [bool],
     south: &'a mut [bool],
+    /// The coarse pass's first stage, done a row behind (see [`CoarseRows`]).
+    band: Option<(&'a Grid, CoarseRows)>,
 }
 
 impl crate::contact::CellDone for PairTests<'_> {
@@ -35,6 +38,20 @@ impl crate::contact::CellDone for PairTests<'_> {
         }
         if self.labels[p - pw] == 0 && apart(c, p - pw, p, pw) {
             self.south[p - pw] = true;
+        }
+    }
+
+    #[inline(always)]
+    fn row_done(&mut self, value: &[f64], r: usize) {
+        let Some((g, band)) = &mut self.band else { return };
+        let pw = self.pw;
+        // The row above is final now: its south points were decided on this row.
+        if r >= (crate::grid::PAD + 1) * pw {
+            band.row(g, r - pw, self.cells, self.east, self.south, value);
+        }
+        // The last row has no south points.
+        if r / pw == crate::grid::PAD + g.h - 1 {
+            band.row(g, r, self.cells, self.east, self.south, value);
         }
     }
 }
@@ -111,6 +128,18 @@ impl RidgePoints {
         g: &Grid,
         conn: crate::grid::Connectivity,
     ) -> (crate::skel1::Heights, Contacts, Vec<bool>, RidgePoints) {
+        let (h, c, cells, pts, _) = RidgePoints::scans_banded(g, conn, false);
+        (h, c, cells, pts)
+    }
+
+    /// [`RidgePoints::scans`], and with `band` also the first stage of ridge-following's
+    /// coarse pass where the fused 8-connected scans can do it on their way.
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn scans_banded(
+        g: &Grid,
+        conn: crate::grid::Connectivity,
+        band: bool,
+    ) -> (crate::skel1::Heights, Contacts, Vec<bool>, RidgePoints, Option<CoarseRows>) {
         let n = g.labels.len();
         let pw = g.pw;
         let mut cells = crate::pool::take(n, false);
@@ -118,9 +147,11 @@ impl RidgePoints {
         let mut south = crate::pool::take(n, false);
         if conn == crate::grid::Connectivity::C8 && g.w + g.h < (1 << 15) {
             // The fused 8-connected scans, with the pair tests inlined into their last scan.
-            let t = PairTests { labels: &g.labels, pw, cells: &mut cells, east: &mut east, south: &mut south };
-            let (h, c) = Contacts::scans8(g, t);
-            return (h, c, cells, RidgePoints { east, south });
+            let band = band.then(|| (g, CoarseRows::new(g)));
+            let mut t = PairTests { labels: &g.labels, pw, cells: &mut cells, east: &mut east, south: &mut south, band };
+            let (h, c) = Contacts::scans8(g, &mut t);
+            let rows = t.band.map(|(_, b)| b);
+            return (h, c, cells, RidgePoints { east, south }, rows);
         }
         let (h, c) = Contacts::scans(g, conn, |c, p| {
             cells[p] = c.count(p) > 1;
@@ -131,7 +162,7 @@ impl RidgePoints {
                 south[p - pw] = true;
             }
         });
-        (h, c, cells, RidgePoints { east, south })
+        (h, c, cells, RidgePoints { east, south }, None)
     }
 
     /// Number of constructed ridge points.

@@ -85,6 +85,26 @@ pub fn simple_table() -> [bool; 256] {
     t
 }
 
+/// The points of `(bucket, point)` pairs in bucket order, and in their given order within a
+/// bucket (a stable counting sort), with the start of each bucket (`start[b]..start[b + 1]`).
+fn bucket_order(items: &[(u16, u32)]) -> (Vec<u32>, Vec<u32>) {
+    let nb = items.iter().map(|&(k, _)| k as usize + 1).max().unwrap_or(0);
+    let mut start = vec![0u32; nb + 1];
+    for &(k, _) in items {
+        start[k as usize + 1] += 1;
+    }
+    for k in 0..nb {
+        start[k + 1] += start[k];
+    }
+    let mut at = start.clone();
+    let mut out = vec![0u32; items.len()];
+    for &(k, x) in items {
+        out[at[k as usize] as usize] = x;
+        at[k as usize] += 1;
+    }
+    (out, start)
+}
+
 /// [`simple_table`], computed once per process: building it takes a few hundred small
 /// allocations, which showed in the profile of small images.
 fn simple() -> &'static [bool; 256] {
@@ -412,66 +432,32 @@ impl HalfGrid {
     /// Thin the free points down to the skeleton, as the module documentation describes.
     pub fn thin(&mut self, g: &Grid, h: &Heights) {
         let table = simple();
-        let (buckets, counts, anchors) = self.buckets(g, h);
-        let nb = counts.iter().rposition(|&c| c > 0).map_or(0, |b| b + 1);
-        let mut start = vec![0u32; nb + 1];
-        for b in 0..nb {
-            start[b + 1] = start[b] + counts[b];
-        }
-        let mut fill = start.clone();
-        let mut order = vec![0u32; start[nb] as usize];
-        for x in self.points_in() {
-            let x = x as usize;
-            if self.state[x] & ANCHOR == 0 {
-                let b = buckets[x] as usize;
-                order[fill[b] as usize] = x as u32;
-                fill[b] += 1;
-            }
-        }
-        crate::pool::give(buckets);
+        let (points, anchors) = self.keyed_points(g, h);
+        let (order, start) = bucket_order(&points);
+        drop(points);
         let mut queue: Vec<u32> = Vec::new();
-        for b in 0..nb {
+        for b in 0..start.len() - 1 {
             for &x in &order[start[b] as usize..start[b + 1] as usize] {
                 self.visit(x as usize, table, false, &mut queue);
             }
             self.drain(table, false, &mut queue);
         }
         drop(order);
-        // The anchors by bucket, and in raster order within one (they come in raster order):
-        // a stable counting sort, the order of sorting the pairs.
-        let nk = anchors.iter().map(|&(k, _)| k as usize + 1).max().unwrap_or(0);
-        let mut at = vec![0u32; nk + 1];
-        for &(k, _) in &anchors {
-            at[k as usize + 1] += 1;
-        }
-        for k in 0..nk {
-            at[k + 1] += at[k];
-        }
-        let mut sorted = vec![0u32; anchors.len()];
-        for &(k, x) in &anchors {
-            sorted[at[k as usize] as usize] = x;
-            at[k as usize] += 1;
-        }
-        drop(anchors);
-        for &x in &sorted {
+        for &x in &bucket_order(&anchors).0 {
             self.visit(x as usize, table, true, &mut queue);
             self.drain(table, true, &mut queue);
         }
     }
 
-    /// `floor(key4)` of every point, saturated at `u16::MAX` (the order of removal among
-    /// points more than 16383 cells high is then by raster position only), with the number
-    /// of free non-anchor points per bucket and the anchors with their buckets, in raster
-    /// order of the half-grid.
+    /// The points of the band as `(bucket, point)` in raster order of the half-grid, the
+    /// free points and the anchors apart; the bucket is `floor(key4)`, saturated at
+    /// `u16::MAX` (the order of removal among points more than 16383 cells high is then by
+    /// raster position only).
     #[allow(clippy::type_complexity)]
-    fn buckets(&self, g: &Grid, h: &Heights) -> (Vec<u16>, Vec<u32>, Vec<(u16, u32)>) {
-        // Read only at the points of the band, which are all written here.
-        let mut out = crate::pool::take_stale::<u16>(self.state.len());
-        // Grown to the highest bucket met, as in `coarse_state`.
-        let mut counts = vec![0u32; 256];
-        let mut anchors = Vec::new();
-        // The anchors of the half-grid row below the cells' row, appended after it.
-        let mut lower = Vec::new();
+    fn keyed_points(&self, g: &Grid, h: &Heights) -> (Vec<(u16, u32)>, Vec<(u16, u32)>) {
+        let (mut points, mut anchors) = (Vec::new(), Vec::new());
+        // The points of the half-grid row below the cells' row, appended after it.
+        let (mut points_below, mut anchors_below) = (Vec::new(), Vec::new());
         let v = &h.value;
         let q = |k: f64| k.min(u16::MAX as f64) as u16;
         for py in 1..g.ph - 1 {
@@ -496,21 +482,20 @@ impl HalfGrid {
                 for (i, (y, k)) in keys.into_iter().enumerate() {
                     let s = self.state[y];
                     if s & IN != 0 {
-                        out[y] = k;
-                        if s & ANCHOR != 0 {
-                            if i < 2 { &mut anchors } else { &mut lower }.push((k, y as u32));
-                        } else {
-                            if k as usize >= counts.len() {
-                                counts.resize(k as usize + 1, 0);
-                            }
-                            counts[k as usize] += 1;
-                        }
+                        let to = match (s & ANCHOR != 0, i < 2) {
+                            (true, true) => &mut anchors,
+                            (true, false) => &mut anchors_below,
+                            (false, true) => &mut points,
+                            (false, false) => &mut points_below,
+                        };
+                        to.push((k, y as u32));
                     }
                 }
             }
-            anchors.append(&mut lower);
+            points.append(&mut points_below);
+            anchors.append(&mut anchors_below);
         }
-        (out, counts, anchors)
+        (points, anchors)
     }
 
     fn drain(&mut self, table: &[bool; 256], phase2: bool, queue: &mut Vec<u32>) {

@@ -161,12 +161,21 @@ impl Planner {
     pub fn new(screen: impl Into<Arc<Screen>>) -> Result<Planner> {
         let screen = screen.into();
         let t0 = std::time::Instant::now();
-        let (sk, (features, cuts)) = rayon::join(
-            || ThesisSkeleton::new(&screen),
-            || (FeatureMap::new(&screen.blocked(), screen.width(), screen.height()), Cuts::new(&screen)),
+        let since = |t: std::time::Instant| t.elapsed().as_secs_f64();
+        let ((sk, t_sk), (features, t_f, cuts, t_c)) = rayon::join(
+            || (ThesisSkeleton::new(&screen), since(t0)),
+            || {
+                let f = FeatureMap::new(&screen.blocked(), screen.width(), screen.height());
+                let t_f = since(t0);
+                (f, t_f, Cuts::new(&screen), since(t0))
+            },
         );
         if std::env::var_os("UTAK_SHAPE_TIMING").is_some() {
-            eprintln!("planner: skeleton, features and cuts {:.3}s", t0.elapsed().as_secs_f64());
+            eprintln!(
+                "planner: skeleton {t_sk:.3}s | features {t_f:.3}s, cuts {:.3}s | both {:.3}s",
+                t_c - t_f,
+                since(t0)
+            );
         }
         Ok(Planner::build(screen, features, cuts, Box::new(sk?)))
     }

@@ -524,10 +524,15 @@ impl HalfGrid {
             return;
         }
         self.state[x] &= !IN;
-        for y in self.neighbours(x) {
+        // Only neighbours in the set can need a second look: skip the rest at once.
+        let nb = self.neighbours(x);
+        let mut rest = m;
+        while rest != 0 {
+            let y = nb[rest.trailing_zeros() as usize];
+            rest &= rest - 1;
             let t = self.state[y];
             let eligible = phase2 || t & ANCHOR == 0;
-            if t & IN != 0 && t & DONE != 0 && t & QUEUED == 0 && eligible {
+            if t & (DONE | QUEUED) == DONE && eligible {
                 self.state[y] = t | QUEUED;
                 queue.push(y as u32);
             }

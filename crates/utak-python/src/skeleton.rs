@@ -81,7 +81,7 @@ impl PySkeleton {
             .interior()
             .map(|p| {
                 if sk.options.connectivity == Connectivity::Euclidean {
-                    sk.heights.exact[p].value_euclid()
+                    sk.heights.exact(p).value_euclid()
                 } else {
                     sk.heights.value[p]
                 }
@@ -96,7 +96,7 @@ impl PySkeleton {
         let sk = &self.inner;
         let mut v = Vec::with_capacity(sk.grid.w * sk.grid.h * 3);
         for p in sk.grid.interior() {
-            let e = sk.heights.exact[p];
+            let e = sk.heights.exact(p);
             v.extend_from_slice(&[e.a, e.b, e.c]);
         }
         PyArray1::from_vec(py, v)

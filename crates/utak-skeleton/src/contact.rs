@@ -96,6 +96,7 @@ impl Contacts {
             }
         }
         let mut c = Contacts { ct, pool: Vec::new() };
+        let exact = h.exact_whole();
         let (up, lo) = links(conn);
         let up = offsets(g, &up);
         let lo = offsets(g, &lo);
@@ -105,7 +106,7 @@ impl Contacts {
             let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
             for p in (row..row + g.w).rev() {
                 if g.labels[p] == 0 {
-                    c.pass(p, &lo, &h.exact, false, &mut parents, &mut scratch);
+                    c.pass(p, &lo, &exact, false, &mut parents, &mut scratch);
                 }
             }
         }
@@ -113,7 +114,7 @@ impl Contacts {
             let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
             for p in row..row + g.w {
                 if g.labels[p] == 0 {
-                    c.pass(p, &up, &h.exact, true, &mut parents, &mut scratch);
+                    c.pass(p, &up, &exact, true, &mut parents, &mut scratch);
                     done(&c, p);
                 }
             }
@@ -162,9 +163,10 @@ impl Contacts {
             for p in row..row + g.w {
                 if g.labels[p] == 0 {
                     if stale {
-                        h.value[p] = h.exact[p].value();
+                        let v = h.exact(p).value();
+                        h.value[p] = v;
                     }
-                    c.pass(p, &up, &h.exact, true, &mut parents, &mut scratch);
+                    c.pass(p, &up, &h.exact_whole(), true, &mut parents, &mut scratch);
                     done(&c, p);
                 }
             }
@@ -191,10 +193,10 @@ impl Contacts {
         let pw = pwu as isize;
         let free = |p: usize| g.labels[p] == 0;
         // Every element is written before it is read: the ring here, the image cells in the
-        // first scan (obstacles 0, the exact coefficients of free cells in the last one).
-        let mut exact = crate::pool::take_stale(n);
+        // first scan (obstacles 0, the diagonal links of free cells in the last one).
+        let mut diagonals = crate::pool::take_stale::<u16>(n);
         let mut value: Vec<f64> = crate::pool::take_stale(n);
-        crate::grid::fill_ring(&mut exact, g.pw, g.ph, crate::arith::Exact::ZERO);
+        crate::grid::fill_ring(&mut diagonals, g.pw, g.ph, 0);
         crate::grid::fill_ring(&mut value, g.pw, g.ph, 0.0);
         // Obstacle cells are their own contact; free cells get EMPTY in the first scan.
         let mut ct = crate::pool::take_stale(n);
@@ -234,7 +236,7 @@ impl Contacts {
                 if free(r + i) {
                     c.ct[r + i] = EMPTY;
                 } else {
-                    exact[r + i] = crate::arith::Exact::ZERO;
+                    diagonals[r + i] = 0;
                 }
             }
         }
@@ -292,13 +294,14 @@ impl Contacts {
                 let (ax, ay) = ((d - dy * pw as i64).abs(), dy.abs());
                 let (hi, lo) = (ax.max(ay) as i32, ax.min(ay) as i32);
                 let e = crate::arith::Exact::new(hi - lo, lo, 0);
-                exact[p] = e;
+                // `lo <= height < 2^15`: the fused scans' images have w + h < 2^15.
+                diagonals[p] = lo as u16;
                 value[p] = e.value();
                 done.done(&c, p);
             }
             done.row_done(&value, r);
         }
-        (Heights { exact, value }, c)
+        (Heights::octile(diagonals, value), c)
     }
 
     /// [`Contacts::pass`] with the parents given as a mask over the links `offs`.

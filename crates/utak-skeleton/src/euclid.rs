@@ -18,7 +18,7 @@ use crate::skel1::Heights;
 /// use utak_skeleton::{grid::Grid, euclid::heights_and_contacts};
 /// let g = Grid::from_labels(&[0; 9], 3, 3).unwrap();
 /// let (h, c) = heights_and_contacts(&g);
-/// assert_eq!(h.exact[g.index(1, 1)].a, 4);   // squared distance 2^2
+/// assert_eq!(h.exact(g.index(1, 1)).a, 4);   // squared distance 2^2
 /// assert_eq!(c.get(g.index(1, 1)).len(), 4); // one wall cell on each side
 /// ```
 pub fn heights_and_contacts(g: &Grid) -> (Heights, Contacts) {
@@ -89,7 +89,7 @@ pub fn heights_and_contacts(g: &Grid) -> (Heights, Contacts) {
         }
     }
     let contacts = Contacts::from_parts(single, multi);
-    (Heights { exact, value }, contacts)
+    (Heights::whole(exact, value), contacts)
 }
 
 /// The lower envelope of the parabolas `f_i(x) = (x - i)^2 + g2[i]` (Felzenszwalb and

@@ -243,7 +243,7 @@ impl Skeleton {
     pub fn height(&self, i: i64, j: i64) -> f64 {
         let p = self.grid.index(i, j);
         if self.options.connectivity == Connectivity::Euclidean {
-            self.heights.exact[p].value_euclid()
+            self.heights.exact(p).value_euclid()
         } else {
             self.heights.value[p]
         }

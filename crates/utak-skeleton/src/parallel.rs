@@ -79,7 +79,7 @@ pub fn heights_and_contacts(g: &Grid, conn: Connectivity) -> (Heights, Contacts)
         next.sort_unstable();
         front = next;
     }
-    let heights = Heights { exact, value };
+    let heights = Heights::whole(exact, value);
     let contacts = contacts_by_levels(g, &heights, &all);
     (heights, contacts)
 }
@@ -89,7 +89,7 @@ fn contacts_by_levels(g: &Grid, h: &Heights, all: &[(isize, Exact, f64)]) -> Con
     let mut levels: Vec<Vec<u32>> = Vec::new();
     for p in g.interior() {
         if g.labels[p] == 0 {
-            let k = floor_exact(&h.exact[p]) as usize;
+            let k = floor_exact(&h.exact(p)) as usize;
             if k >= levels.len() {
                 levels.resize(k + 1, Vec::new());
             }
@@ -106,7 +106,7 @@ fn contacts_by_levels(g: &Grid, h: &Heights, all: &[(isize, Exact, f64)]) -> Con
                 let mut s: Vec<u32> = Vec::new();
                 for &(o, t, _) in all {
                     let q = (p as isize + o) as usize;
-                    if h.exact[p] == h.exact[q].add(&t) {
+                    if h.exact(p) == h.exact(q).add(&t) {
                         match &sets[q] {
                             Some(v) => s.extend_from_slice(v),
                             None => s.push(single[q]),

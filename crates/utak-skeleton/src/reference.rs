@@ -86,7 +86,7 @@ pub(crate) fn heights_old(
             value[p] = exact[p].value();
         }
     }
-    Heights { exact, value }
+    Heights::whole(exact, value)
 }
 
 #[inline(always)]
@@ -168,6 +168,7 @@ impl RefContacts {
             }
         }
         let mut c = RefContacts { ct, pool: Vec::new() };
+        let exact = h.exact_whole();
         let (up, lo) = links(conn);
         let up = offsets(g, &up);
         let lo = offsets(g, &lo);
@@ -177,7 +178,7 @@ impl RefContacts {
             let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
             for p in (row..row + g.w).rev() {
                 if g.labels[p] == 0 {
-                    c.pass(p, &lo, &h.exact, false, &mut parents, &mut scratch);
+                    c.pass(p, &lo, &exact, false, &mut parents, &mut scratch);
                 }
             }
         }
@@ -185,7 +186,7 @@ impl RefContacts {
             let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
             for p in row..row + g.w {
                 if g.labels[p] == 0 {
-                    c.pass(p, &up, &h.exact, true, &mut parents, &mut scratch);
+                    c.pass(p, &up, &exact, true, &mut parents, &mut scratch);
                     done(&c, p);
                 }
             }
@@ -218,7 +219,7 @@ impl RefContacts {
             let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
             for p in row..row + g.w {
                 if g.labels[p] == 0 {
-                    c.pass(p, &up, &h.exact, true, &mut parents, &mut scratch);
+                    c.pass(p, &up, &h.exact_whole(), true, &mut parents, &mut scratch);
                     done(&c, p);
                 }
             }
@@ -538,11 +539,11 @@ fn stages_match_the_reference() {
         for conn in [Connectivity::C8, Connectivity::C16] {
             let (h0, c0, r0, p0) = ridge_scans_old(&g, conn);
             let (h1, c1, r1, p1) = RidgePoints::scans(&g, conn);
-            assert_eq!(h0.exact, h1.exact, "seed {seed}");
+            assert_eq!(h0.exact_all(), h1.exact_all(), "seed {seed}");
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&h0.value), bits(&h1.value), "seed {seed}");
             let hc = Heights::compute(&g, conn);
-            assert_eq!(h0.exact, hc.exact, "seed {seed}");
+            assert_eq!(h0.exact_all(), hc.exact_all(), "seed {seed}");
             assert_eq!(bits(&h0.value), bits(&hc.value), "seed {seed}");
             let ho = heights_old(&g, conn, |_, _| {});
             assert_eq!(bits(&ho.value), bits(&hc.value), "seed {seed}");

@@ -15,13 +15,22 @@ use crate::grid::{Connectivity, Grid, Link, LOWER16X, LOWER8, UPPER16X, UPPER8};
 /// let g = Grid::from_labels(&[0; 9], 3, 3).unwrap();
 /// let h = Heights::compute(&g, Connectivity::C8);
 /// assert_eq!(h.value[g.index(1, 1)], 2.0);
+/// assert_eq!(h.exact(g.index(1, 1)), utak_skeleton::arith::Exact::new(2, 0, 0));
 /// ```
 #[derive(Clone, Debug)]
 pub struct Heights {
-    /// Exact height per padded cell.
-    pub exact: Vec<Exact>,
-    /// Float height per padded cell.
+    /// Float height per padded cell (the value of the exact height, correctly rounded).
     pub value: Vec<f64>,
+    exact: ExactHeights,
+}
+
+/// How the exact heights are held: whole, or (the fused 8-connected scans) as the number
+/// `b` of diagonal links alone, `a` being the float less `b * sqrt2`, rounded (the float is
+/// within 1e-11 of `a + b * sqrt2`): 2 bytes per cell instead of 12.
+#[derive(Clone, Debug)]
+enum ExactHeights {
+    Whole(Vec<Exact>),
+    Diagonals(Vec<u16>),
 }
 
 /// The UPPER and LOWER links of a network.
@@ -52,12 +61,71 @@ pub(crate) fn offsets(g: &Grid, ls: &[Link]) -> Vec<(isize, Exact, f64)> {
 
 impl Drop for Heights {
     fn drop(&mut self) {
-        crate::pool::give(std::mem::take(&mut self.exact));
+        match &mut self.exact {
+            ExactHeights::Whole(e) => crate::pool::give(std::mem::take(e)),
+            ExactHeights::Diagonals(d) => crate::pool::give(std::mem::take(d)),
+        }
         crate::pool::give(std::mem::take(&mut self.value));
     }
 }
 
 impl Heights {
+    /// Heights held whole.
+    pub(crate) fn whole(exact: Vec<Exact>, value: Vec<f64>) -> Heights {
+        Heights { value, exact: ExactHeights::Whole(exact) }
+    }
+
+    /// 8-connected heights held as their floats and numbers of diagonal links.
+    pub(crate) fn octile(diagonals: Vec<u16>, value: Vec<f64>) -> Heights {
+        Heights { value, exact: ExactHeights::Diagonals(diagonals) }
+    }
+
+    /// The exact height of padded cell `p`.
+    ///
+    /// ```
+    /// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights, arith::Exact};
+    /// let g = Grid::from_labels(&[0; 25], 5, 5).unwrap();
+    /// let h = Heights::compute(&g, Connectivity::C16);
+    /// assert_eq!(h.exact(g.index(2, 2)), Exact::new(3, 0, 0));
+    /// ```
+    #[inline]
+    pub fn exact(&self, p: usize) -> Exact {
+        match &self.exact {
+            ExactHeights::Whole(e) => e[p],
+            ExactHeights::Diagonals(d) => {
+                let b = d[p] as i32;
+                let a = (self.value[p] - b as f64 * crate::arith::SQRT2).round() as i32;
+                Exact::new(a, b, 0)
+            }
+        }
+    }
+
+    /// The exact heights of all padded cells.
+    ///
+    /// ```
+    /// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights};
+    /// let g = Grid::from_labels(&[0; 4], 4, 1).unwrap();
+    /// assert_eq!(Heights::compute(&g, Connectivity::C8).exact_all().len(), g.labels.len());
+    /// ```
+    pub fn exact_all(&self) -> Vec<Exact> {
+        (0..self.value.len()).map(|p| self.exact(p)).collect()
+    }
+
+    /// The exact heights as a slice: borrowed where they are held whole, else built.
+    pub(crate) fn exact_whole(&self) -> std::borrow::Cow<'_, [Exact]> {
+        match &self.exact {
+            ExactHeights::Whole(e) => std::borrow::Cow::Borrowed(e),
+            ExactHeights::Diagonals(_) => std::borrow::Cow::Owned(self.exact_all()),
+        }
+    }
+
+    /// The exact heights as a slice, where they are held whole (the scans of this module).
+    fn exact_slice(&self) -> &[Exact] {
+        match &self.exact {
+            ExactHeights::Whole(e) => e,
+            ExactHeights::Diagonals(_) => unreachable!("the fused scans' heights are not held whole"),
+        }
+    }
     /// Steps 1 and 2 of SKEL-1 on the 8- or 16-connected network.
     ///
     /// ```
@@ -171,14 +239,14 @@ impl Heights {
             }
         }
         // `relax` stores the coefficients' value, so only the fast scans leave stale floats.
-        (Heights { exact, value }, fast)
+        (Heights::whole(exact, value), fast)
     }
 
     /// Replace the float of every free cell by the value of its coefficients.
     pub(crate) fn refresh(&mut self, g: &Grid) {
         for p in g.interior() {
             if g.labels[p] == 0 {
-                self.value[p] = self.exact[p].value();
+                self.value[p] = self.exact_slice()[p].value();
             }
         }
     }
@@ -279,10 +347,10 @@ pub fn skel1_points(g: &Grid, h: &Heights, conn: Connectivity) -> Vec<bool> {
         if g.labels[p] != 0 {
             continue;
         }
-        let dp = h.exact[p];
+        let dp = h.exact(p);
         out[p] = !all.iter().any(|&(off, t, _)| {
             let k = (p as isize + off) as usize;
-            g.labels[k] == 0 && h.exact[k] == dp.add(&t)
+            g.labels[k] == 0 && h.exact(k) == dp.add(&t)
         });
     }
     out

@@ -13,7 +13,7 @@ fn heights_equal_dijkstra_on_random_shapes() {
             let o = Options { connectivity: conn, ..Options::default() };
             let sk = Skeleton::compute(g.clone(), o);
             for p in g.interior() {
-                assert_eq!(Some(sk.heights.exact[p]), oracle[p], "seed {seed} {conn:?} cell {:?}", g.coords(p));
+                assert_eq!(Some(sk.heights.exact(p)), oracle[p], "seed {seed} {conn:?} cell {:?}", g.coords(p));
                 assert!((sk.heights.value[p] - oracle[p].unwrap().value()).abs() < 1e-9);
             }
         }
@@ -29,7 +29,7 @@ fn euclidean_heights_are_exact_squared_distances() {
         let sk = Skeleton::compute(g.clone(), o);
         for p in g.interior().filter(|&p| g.is_free(p)) {
             let (d, _) = nearest(&g, Connectivity::Euclidean, p);
-            assert_eq!(sk.heights.exact[p], d, "seed {seed}");
+            assert_eq!(sk.heights.exact(p), d, "seed {seed}");
         }
     }
 }

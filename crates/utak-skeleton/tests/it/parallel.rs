@@ -10,7 +10,7 @@ fn parallel_equals_serial() {
             let o = Options { connectivity: conn, algorithm: Algorithm::Skel3, parallel: false };
             let a = Skeleton::compute_labels(&im.labels, im.w, im.h, o).unwrap();
             let b = Skeleton::compute_labels(&im.labels, im.w, im.h, Options { parallel: true, ..o }).unwrap();
-            assert_eq!(a.heights.exact, b.heights.exact, "seed {seed}");
+            assert_eq!(a.heights.exact_all(), b.heights.exact_all(), "seed {seed}");
             for p in a.grid.interior() {
                 assert_eq!(a.contacts.get(p), b.contacts.get(p), "seed {seed}");
             }

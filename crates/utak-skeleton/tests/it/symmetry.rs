@@ -30,7 +30,7 @@ fn heights_contacts_and_ridges_are_equivariant() {
                             let (x, y) = map_point(s, im.w, im.h, i as f64, j as f64);
                             let p = base.grid.index(i as i64, j as i64);
                             let q = sk.grid.index(x as i64, y as i64);
-                            assert_eq!(base.heights.exact[p], sk.heights.exact[q], "seed {seed} s {s}");
+                            assert_eq!(base.heights.exact(p), sk.heights.exact(q), "seed {seed} s {s}");
                             let mut a: Vec<(i64, i64)> = base
                                 .contacts
                                 .get(p)

@@ -1,6 +1,6 @@
 //! Large buffers kept across calls on the same thread.
 //!
-//! A skeleton of an `n`-cell image needs about 45 bytes per cell in a dozen arrays (labels,
+//! A skeleton of an `n`-cell image needs about 32 bytes per cell in a dozen arrays (labels,
 //! heights, contacts, ridge masks, the thinning's state and order). Freshly allocated, every
 //! page of them is a page fault when first written; freed, the C allocator hands most of them
 //! back to the system (heap trimming, and `munmap` above its mmap threshold). On the machines
@@ -9,7 +9,7 @@
 //! computed there.
 //!
 //! What it holds: at most [`limit`] bytes per thread (1 GiB by default; a 4096² skeleton
-//! uses about 750 MB), in at most eight buffers of each element type, none under 64 KiB.
+//! uses about 530 MB), in at most eight buffers of each element type, none under 64 KiB.
 //! [`release`] frees them at once; [`set_limit`]`(0)` turns the pool off.
 //!
 //! ```

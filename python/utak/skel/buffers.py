@@ -1,11 +1,11 @@
 """The buffers a thread keeps between skeletons.
 
-A skeleton of an n-cell image works in about 45 bytes per cell of arrays. Allocated afresh
+A skeleton of an n-cell image works in about 32 bytes per cell of arrays. Allocated afresh
 on every call, each page of them costs a page fault when first written, which was about a
 third of the whole job; so a skeleton that is dropped gives its arrays to the next one
 computed on the same thread (``utak_skeleton::pool`` in the Rust crate). The price is memory
 held after the last skeleton is gone, at most :func:`set_buffer_limit` bytes per thread
-(1 GiB by default; a 4096^2 skeleton uses about 750 MB). Free it with
+(1 GiB by default; a 4096^2 skeleton uses about 530 MB). Free it with
 :func:`release_buffers`.
 
 >>> import numpy as np, utak

@@ -249,7 +249,7 @@ fn skeleton_buffers_held() -> usize {
     utak_skeleton::pool::held()
 }
 
-/// Set the most bytes a thread keeps (0: keep none); returns the previous limit.
+/// Set the most bytes all threads keep together (0: keep none); returns the previous limit.
 #[pyfunction]
 fn skeleton_set_buffer_limit(nbytes: usize) -> usize {
     let old = utak_skeleton::pool::limit();

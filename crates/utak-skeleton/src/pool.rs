@@ -8,9 +8,10 @@
 //! a small per-thread pool: a skeleton dropped on a thread gives its buffers to the next one
 //! computed there.
 //!
-//! What it holds: at most [`limit`] bytes per thread (1 GiB by default; a 4096² skeleton
-//! uses about 530 MB), in at most eight buffers of each element type, none under 64 KiB.
-//! [`release`] frees them at once; [`set_limit`]`(0)` turns the pool off.
+//! What it holds: at most [`limit`] bytes in all threads together (1 GiB by default; a
+//! 4096² skeleton uses about 530 MB), in at most eight buffers of each element type per
+//! thread, none under 64 KiB. [`release`] frees the calling thread's at once, and a thread's
+//! go when it ends; [`set_limit`]`(0)` turns the pool off.
 //!
 //! ```
 //! use utak_skeleton::{pool, Skeleton, Options};
@@ -29,8 +30,21 @@ const MIN_BYTES: usize = 1 << 16;
 /// Buffers kept per element type: more than one skeleton uses of any type.
 const PER_TYPE: usize = 8;
 
+/// Bytes held by the pools of all threads.
+static HELD_ALL: AtomicUsize = AtomicUsize::new(0);
+
+/// Bytes held by this thread's pools; what is left of them when the thread ends (its pools
+/// are freed then) comes off the total.
+struct Held(Cell<usize>);
+
+impl Drop for Held {
+    fn drop(&mut self) {
+        HELD_ALL.fetch_sub(self.0.get(), Ordering::Relaxed);
+    }
+}
+
 thread_local! {
-    static HELD: Cell<usize> = const { Cell::new(0) };
+    static HELD: Held = const { Held(Cell::new(0)) };
 }
 
 /// An element type with a pool of its own.
@@ -60,7 +74,13 @@ fn bytes<T>(v: &Vec<T>) -> usize {
 }
 
 fn add_held(d: isize) {
-    let _ = HELD.try_with(|h| h.set((h.get() as isize + d) as usize));
+    if HELD.try_with(|h| h.0.set((h.0.get() as isize + d) as usize)).is_ok() {
+        if d >= 0 {
+            HELD_ALL.fetch_add(d as usize, Ordering::Relaxed);
+        } else {
+            HELD_ALL.fetch_sub(d.unsigned_abs(), Ordering::Relaxed);
+        }
+    }
 }
 
 /// The smallest pooled buffer of at least `n` elements, out of the pool.
@@ -108,7 +128,7 @@ pub(crate) fn take_stale<T: Pooled + Default>(n: usize) -> Vec<T> {
 /// pool of its type full, in which case the smallest buffer goes).
 pub(crate) fn give<T: Pooled>(v: Vec<T>) {
     let b = bytes(&v);
-    if b < MIN_BYTES || HELD.try_with(|h| h.get()).unwrap_or(usize::MAX).saturating_add(b) > limit() {
+    if b < MIN_BYTES || HELD_ALL.load(Ordering::Relaxed).saturating_add(b) > limit() {
         return;
     }
     let dropped = T::with_pool(|p| {
@@ -125,14 +145,31 @@ pub(crate) fn give<T: Pooled>(v: Vec<T>) {
     }
 }
 
-/// Bytes held by this thread's pool.
+/// Bytes held by this thread's pool (the limit is on all threads' together).
 ///
 /// ```
 /// utak_skeleton::pool::release();
 /// assert_eq!(utak_skeleton::pool::held(), 0);
 /// ```
 pub fn held() -> usize {
-    HELD.try_with(|h| h.get()).unwrap_or(0)
+    HELD.try_with(|h| h.0.get()).unwrap_or(0)
+}
+
+/// Bytes held by the pools of all threads together (what [`limit`] bounds).
+///
+/// ```
+/// use utak_skeleton::{pool, Skeleton, Options};
+/// // A thread's buffers are freed when it ends.
+/// std::thread::spawn(|| {
+///     drop(Skeleton::compute_labels(&vec![0; 300 * 300], 300, 300, Options::default()).unwrap());
+///     assert!(pool::held() > 0 && pool::held_all() >= pool::held());
+/// })
+/// .join()
+/// .unwrap();
+/// assert_eq!(pool::held_all(), pool::held());
+/// ```
+pub fn held_all() -> usize {
+    HELD_ALL.load(Ordering::Relaxed)
 }
 
 /// Free every buffer held by this thread's pool.
@@ -151,10 +188,10 @@ pub fn release() {
     clear::<f64>();
     clear::<bool>();
     clear::<crate::arith::Exact>();
-    let _ = HELD.try_with(|h| h.set(0));
+    add_held(-(held() as isize));
 }
 
-/// The most bytes a thread's pool may hold (for all threads; buffers already held stay).
+/// The most bytes the pools of all threads may hold together (buffers already held stay).
 ///
 /// ```
 /// let old = utak_skeleton::pool::limit();

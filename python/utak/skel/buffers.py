@@ -2,10 +2,10 @@
 
 A skeleton of an n-cell image works in about 32 bytes per cell of arrays. Allocated afresh
 on every call, each page of them costs a page fault when first written, which was about a
-third of the whole job; so a skeleton that is dropped gives its arrays to the next one
+quarter of the whole job; so a skeleton that is dropped gives its arrays to the next one
 computed on the same thread (``utak_skeleton::pool`` in the Rust crate). The price is memory
-held after the last skeleton is gone, at most :func:`set_buffer_limit` bytes per thread
-(1 GiB by default; a 4096^2 skeleton uses about 530 MB). Free it with
+held after the last skeleton is gone, at most :func:`set_buffer_limit` bytes in all threads
+together (1 GiB by default; a 4096^2 skeleton uses about 530 MB). Free it with
 :func:`release_buffers`.
 
 >>> import numpy as np, utak
@@ -41,7 +41,7 @@ def buffers_held() -> int:
 
 
 def set_buffer_limit(nbytes: int) -> int:
-    """Keep at most ``nbytes`` of buffers per thread (0: none); returns the previous limit.
+    """Keep at most ``nbytes`` of buffers in all threads (0: none); returns the previous limit.
 
     Buffers already kept stay until used or released.
 

@@ -172,7 +172,12 @@ impl Skeleton {
     /// let (_, pg) = prune(&full, 2.0);
     /// assert_eq!(pruned.pathgraph.edges, pg.edges);
     /// ```
+    ///
+    /// # Panics
+    ///
+    /// When `bay` is not a finite number `>= 0`.
     pub fn compute_pruned(grid: Grid, o: Options, bay: f64) -> Skeleton {
+        assert!(bay.is_finite() && bay >= 0.0, "bay {bay} must be a finite number >= 0");
         Skeleton::compute_with(grid, o, Some(bay))
     }
 

@@ -191,18 +191,9 @@ impl SkeletalGraph {
         mut f: impl FnMut(u32),
     ) {
         for &x in self.points_of(v) {
-            let (hx, hy) = (x as usize % hg_w, x as usize / hg_w);
-            let p = (hy / 2) * g.pw + hx / 2;
-            let cand: &[usize] = match (hx % 2, hy % 2) {
-                (0, 0) => &[p],
-                (1, 0) => &[p, p + 1],
-                (0, 1) => &[p, p + g.pw],
-                _ => &[p, p + 1, p + g.pw, p + g.pw + 1],
-            };
-            for &q in cand {
-                if g.labels[q] == 0 {
-                    c.get(q).iter().for_each(|&k| f(k));
-                }
+            let (cells, k) = crate::ridge::point_cells(g, hg_w, x as usize);
+            for &q in &cells[..k] {
+                c.get(q).iter().for_each(|&k| f(k));
             }
         }
     }

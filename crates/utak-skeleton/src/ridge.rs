@@ -334,6 +334,29 @@ fn coarse_visit(st: &mut [u8], p: usize, pw: usize, table: &[bool; 256], queue: 
     }
 }
 
+/// [`HalfGrid::cells_of`] for point `x` of a half-grid of width `half_w` (for callers that
+/// keep only the width, as the skeletal graph does).
+#[inline(always)]
+pub(crate) fn point_cells(g: &Grid, half_w: usize, x: usize) -> ([usize; 4], usize) {
+    let (hx, hy) = (x % half_w, x / half_w);
+    let p = (hy / 2) * g.pw + hx / 2;
+    let mut out = [0usize; 4];
+    let mut k = 0;
+    let cand: &[usize] = match (hx % 2, hy % 2) {
+        (0, 0) => &[p],
+        (1, 0) => &[p, p + 1],
+        (0, 1) => &[p, p + g.pw],
+        _ => &[p, p + 1, p + g.pw, p + g.pw + 1],
+    };
+    for &c in cand {
+        if g.labels[c] == 0 {
+            out[k] = c;
+            k += 1;
+        }
+    }
+    (out, k)
+}
+
 impl Drop for HalfGrid {
     fn drop(&mut self) {
         crate::pool::give(std::mem::take(&mut self.state));
@@ -585,23 +608,7 @@ impl HalfGrid {
     /// The padded cells whose contacts a point carries: the cell itself, the two cells of a
     /// side midpoint, or the free corners of a centre.
     pub fn cells_of(&self, g: &Grid, x: usize) -> ([usize; 4], usize) {
-        let (hx, hy) = (x % self.w, x / self.w);
-        let p = (hy / 2) * g.pw + hx / 2;
-        let mut out = [0usize; 4];
-        let mut k = 0;
-        let cand: &[usize] = match (hx % 2, hy % 2) {
-            (0, 0) => &[p],
-            (1, 0) => &[p, p + 1],
-            (0, 1) => &[p, p + g.pw],
-            _ => &[p, p + 1, p + g.pw, p + g.pw + 1],
-        };
-        for &c in cand {
-            if g.labels[c] == 0 {
-                out[k] = c;
-                k += 1;
-            }
-        }
-        (out, k)
+        point_cells(g, self.w, x)
     }
 
     /// The union of the contacts of a point's cells, sorted, into `out`.

@@ -30,5 +30,5 @@ fn main() {
         let f = (k % 7) as f64 * 100.0;
         p.find(&Query::new(P2::new(20.0 + f, 20.0), P2::new(1000.0 - f, 1000.0)).k(1)).unwrap();
     }
-    eprintln!("k=1, varied queries: {:.4}s a query", t.elapsed().as_secs_f64() / loops as f64);
+    eprintln!("k=1, varied queries: {:.1} us a query", 1e6 * t.elapsed().as_secs_f64() / loops as f64);
 }

@@ -87,10 +87,11 @@ fn project(poly: &[P2], cum: &[f64], p: P2, from: f64) -> f64 {
     best.1
 }
 
-/// Describe a route: `sides[m]` are the (left, right) object names of route cell `m`, whose
+/// Describe a route: `sides[m]` are the (left, right) object names of route cell `m` (`String`s
+/// or `&str`s), whose
 /// world centre is `centres[m]`; `poly` is the tightened path. Turns smaller than
 /// `min_turn` degrees are not told.
-pub fn describe(sides: &[(String, String)], centres: &[P2], poly: &[P2], min_run: usize, min_turn: f64) -> Vec<Step> {
+pub fn describe<S: AsRef<str> + PartialEq>(sides: &[(S, S)], centres: &[P2], poly: &[P2], min_run: usize, min_turn: f64) -> Vec<Step> {
     assert_eq!(sides.len(), centres.len(), "one side pair per cell");
     let mut cum = vec![0.0];
     for w in poly.windows(2) {
@@ -143,12 +144,12 @@ pub fn describe(sides: &[(String, String)], centres: &[P2], poly: &[P2], min_run
         }
         let (l, r) = &sides[merged[run_at(0.5 * (from + to))].2];
         if let Some(Step::Move { left, right, distance }) = steps.last_mut() {
-            if left == l && right == r {
+            if left == l.as_ref() && right == r.as_ref() {
                 *distance += to - from;
                 return;
             }
         }
-        steps.push(Step::Move { left: l.clone(), right: r.clone(), distance: to - from });
+        steps.push(Step::Move { left: l.as_ref().to_string(), right: r.as_ref().to_string(), distance: to - from });
     };
     for (s, turn) in events {
         emit(&mut steps, pos, s);

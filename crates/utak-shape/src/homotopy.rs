@@ -14,7 +14,7 @@
 //! is one of the cut's cells (the cut sits just west of the column's centre line).
 
 use crate::screen::Screen;
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 
 /// One hole: an obstacle component that does not touch the screen's edge.
 #[derive(Clone, Debug, PartialEq)]
@@ -162,7 +162,7 @@ impl Words {
     pub const EMPTY: u32 = 0;
     /// A trie holding only the empty word.
     pub fn new() -> Words {
-        Words { parent: vec![0], letter: vec![0], child: HashMap::new() }
+        Words { parent: vec![0], letter: vec![0], child: HashMap::default() }
     }
     /// The reduced word `w x`.
     pub fn push(&mut self, w: u32, x: i32) -> u32 {

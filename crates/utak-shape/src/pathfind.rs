@@ -27,7 +27,8 @@ use crate::rope;
 use crate::screen::{Screen, VERGE};
 use crate::skeletal::{Skeletal, ThesisSkeleton};
 use crate::{fault, Result};
-use std::collections::{HashMap, VecDeque};
+use rustc_hash::FxHashMap as HashMap;
+use std::collections::VecDeque;
 use std::sync::Arc;
 use utak_tabletop::geom::P2;
 
@@ -402,7 +403,7 @@ impl Planner {
             }
         }
         // A local maximum off the skeleton: walk to the nearest skeletal cell instead.
-        let mut prev: HashMap<usize, usize> = HashMap::new();
+        let mut prev: HashMap<usize, usize> = HashMap::default();
         let mut queue = VecDeque::from([cur]);
         prev.insert(cur, cur);
         while let Some(x) = queue.pop_front() {
@@ -537,7 +538,7 @@ impl Planner {
     }
 
     /// The nearest object on the left and on the right of each cell of a chain.
-    fn sides(&self, xy: &[(i64, i64)]) -> Vec<(String, String)> {
+    fn sides(&self, xy: &[(i64, i64)]) -> Vec<(&str, &str)> {
         let scr = &self.screen;
         let n = xy.len();
         let mut out: Vec<(Option<u32>, Option<u32>)> = Vec::with_capacity(n);
@@ -588,7 +589,7 @@ impl Planner {
             }
         }
         out.into_iter()
-            .map(|(l, r)| (scr.names[l.unwrap_or(VERGE) as usize].clone(), scr.names[r.unwrap_or(VERGE) as usize].clone()))
+            .map(|(l, r)| (scr.names[l.unwrap_or(VERGE) as usize].as_str(), scr.names[r.unwrap_or(VERGE) as usize].as_str()))
             .collect()
     }
 }

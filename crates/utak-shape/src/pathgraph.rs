@@ -12,7 +12,8 @@
 use crate::homotopy::{Cuts, Words};
 use crate::screen::Screen;
 use std::cmp::Reverse;
-use std::collections::{BinaryHeap, HashMap, HashSet};
+use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
+use std::collections::BinaryHeap;
 
 pub(crate) const STEPS: [(i64, i64); 8] = [(0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -1), (-1, 0), (-1, 1)];
 
@@ -179,7 +180,7 @@ impl PathGraph {
     pub fn build(scr: &Screen, cuts: &Cuts, on: &[bool], clear: &dyn Fn(usize) -> f64) -> PathGraph {
         let mut pg = PathGraph::default();
         let mut nb = Vec::new();
-        let mut vid: HashMap<usize, u32> = HashMap::new();
+        let mut vid: HashMap<usize, u32> = HashMap::default();
         for c in 0..on.len() {
             if on[c] {
                 neighbours(scr, on, c, &mut nb);
@@ -190,7 +191,7 @@ impl PathGraph {
             }
         }
         pg.at = vec![Vec::new(); pg.vertex.len()];
-        let mut visited: HashSet<usize> = HashSet::new();
+        let mut visited: HashSet<usize> = HashSet::default();
         let letter = |a: usize, b: usize| {
             let w = scr.width();
             cuts.crossing((a % w, a / w), (b % w, b / w))
@@ -451,7 +452,7 @@ impl PathGraph {
         let Some(sv) = attach(s, vs, true, &mut virt) else { return vec![] };
         let Some(tv) = attach(t, vt, false, &mut virt) else { return vec![] };
         // Extra edges (passages): each end is a virtual vertex joined both ways to its chain.
-        let mut extra_cell: HashMap<u32, usize> = HashMap::new();
+        let mut extra_cell: HashMap<u32, usize> = HashMap::default();
         for (e, x) in extra.iter().enumerate() {
             let (pa, pb) = (n + 2 + 2 * e as u32, n + 3 + 2 * e as u32);
             let mut ends = [pa, pb];
@@ -501,7 +502,7 @@ impl PathGraph {
             let c = cell_of(v);
             ((c % w) as f64 - tx).hypot((c / w) as f64 - ty)
         };
-        let mut virt_at: HashMap<u32, Vec<usize>> = HashMap::new();
+        let mut virt_at: HashMap<u32, Vec<usize>> = HashMap::default();
         for (e, vv) in virt.iter().enumerate() {
             virt_at.entry(vv.0).or_default().push(e);
         }
@@ -514,14 +515,14 @@ impl PathGraph {
         }
         let mut words = Words::new();
         let mut labels: Vec<(u32, u32, f64, u32, Via)> = vec![(sv, Words::EMPTY, 0.0, u32::MAX, Via::Start)];
-        let mut count: HashMap<u32, usize> = HashMap::new();
-        let mut settled: HashSet<(u32, u32)> = HashSet::new();
-        let mut best: HashMap<(u32, u32), f64> = HashMap::new();
+        let mut count: HashMap<u32, usize> = HashMap::default();
+        let mut settled: HashSet<(u32, u32)> = HashSet::default();
+        let mut best: HashMap<(u32, u32), f64> = HashMap::default();
         let mut heap = BinaryHeap::new();
         heap.push(Reverse((h(sv).to_bits(), 0u32)));
         let mut found = Vec::new();
         let simple = |labels: &[(u32, u32, f64, u32, Via)], mut li: u32| {
-            let mut seen = HashSet::new();
+            let mut seen = HashSet::default();
             while li != u32::MAX {
                 if !seen.insert(labels[li as usize].0) {
                     return false;
@@ -546,13 +547,20 @@ impl PathGraph {
                 }
                 continue;
             }
-            let mut relax = |to: u32, len: f64, cl: f64, word: &[i32], via: Via, labels: &mut Vec<(u32, u32, f64, u32, Via)>, heap: &mut BinaryHeap<Reverse<(u64, u32)>>| {
+            // `word` is read backwards and negated when `back` (a chain walked from b to a).
+            let mut relax = |to: u32, len: f64, cl: f64, word: &[i32], back: bool, via: Via, labels: &mut Vec<(u32, u32, f64, u32, Via)>, heap: &mut BinaryHeap<Reverse<(u64, u32)>>| {
                 if cl < r {
                     return;
                 }
                 let mut nw = wd;
-                for &x in word {
-                    nw = words.push(nw, x);
+                if back {
+                    for &x in word.iter().rev() {
+                        nw = words.push(nw, -x);
+                    }
+                } else {
+                    for &x in word {
+                        nw = words.push(nw, x);
+                    }
                 }
                 let key = (to, nw);
                 if settled.contains(&key) || count.get(&to).copied().unwrap_or(0) >= cap {
@@ -573,14 +581,13 @@ impl PathGraph {
                         continue;
                     }
                     let to = if fwd { ch.b } else { ch.a };
-                    let word: Vec<i32> = if fwd { ch.word.clone() } else { ch.word.iter().rev().map(|x| -x).collect() };
-                    relax(to, ch.len, ch.clear, &word, Via::Chain(c, fwd), &mut labels, &mut heap);
+                    relax(to, ch.len, ch.clear, &ch.word, !fwd, Via::Chain(c, fwd), &mut labels, &mut heap);
                 }
             }
             if let Some(es) = virt_at.get(&v) {
                 for &e in es {
                     let vv = &virt[e];
-                    relax(vv.1, vv.3, vv.4, &vv.5.clone(), Via::Virt(e), &mut labels, &mut heap);
+                    relax(vv.1, vv.3, vv.4, &vv.5, false, Via::Virt(e), &mut labels, &mut heap);
                 }
             }
         }

@@ -118,6 +118,7 @@ fn relax_bend(a: P2, b: P2, c: P2, obs: &Obstacles) -> Option<Vec<P2>> {
     let inside_closed = |q: P2| s * orient(a, b, q) >= -tol && s * orient(b, c, q) >= -tol && s * orient(c, a, q) >= -tol;
     let inside_open = |q: P2| s * orient(a, b, q) > tol && s * orient(b, c, q) > tol && s * orient(c, a, q) > tol;
     let bb = utak_tabletop::geom::Aabb { x0: a.x.min(b.x).min(c.x), y0: a.y.min(b.y).min(c.y), x1: a.x.max(b.x).max(c.x), y1: a.y.max(b.y).max(c.y) };
+    let margin = 1e-9 * scale;
     let mut cand: Vec<(P2, P2)> = Vec::new();
     for r in &obs.rings {
         if !r.outside && !r.bbox.meets(bb) {
@@ -126,6 +127,12 @@ fn relax_bend(a: P2, b: P2, c: P2, obs: &Obstacles) -> Option<Vec<P2>> {
         let n = r.pts.len();
         for k in 0..n {
             let v = r.pts[k];
+            // Most vertices of a ring near the bend lie outside its bounding box: four
+            // comparisons spare them the orientation tests. The margin keeps every vertex
+            // that `inside_closed`'s tolerance could take in (it is far larger).
+            if v.x < bb.x0 - margin || v.x > bb.x1 + margin || v.y < bb.y0 - margin || v.y > bb.y1 + margin {
+                continue;
+            }
             let near = |q: P2| (v.x - q.x) * (v.x - q.x) + (v.y - q.y) * (v.y - q.y) <= 1e-18;
             if near(a) || near(c) || !inside_closed(v) {
                 continue;

@@ -9,7 +9,7 @@
 
 use crate::cartesian::{Obstacles, Ring};
 use crate::{fault, Result};
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 use utak_tabletop::digital::digitize;
 use utak_tabletop::geom::{ccw, direction, simple_polygon_fault, P2};
 
@@ -160,7 +160,7 @@ impl Screen {
         let (w, h) = (window.cols, window.rows);
         let source = (verge.map(|v| v.to_vec()), objects.to_vec());
         let mut scr = Screen { window, cells: vec![0; w * h], sets: vec![vec![]], names, cartesian: Obstacles::default(), source };
-        let mut cache: HashMap<(u32, u32), u32> = HashMap::new();
+        let mut cache: HashMap<(u32, u32), u32> = HashMap::default();
         let mut mark = |scr: &mut Screen, ring_sets: &[&[P2]], id: u32| {
             let (cells, sets) = (&mut scr.cells, &mut scr.sets);
             digitize(ring_sets, w, h, |i, j| {

@@ -1,4 +1,4 @@
-//! Phase timings of SKEL-3, ridge-following and pruning on the SHAPE benchmark room (BENCHMARKS.md, "SHAPE"): `skel_phases [cells per unit]`.
+//! Phase timings of SKEL-3, ridge-following and pruning (and SHAPE's skeleton without step points) on the SHAPE benchmark room (BENCHMARKS.md, "SHAPE"): `skel_phases [cells per unit]`.
 mod common;
 use utak_shape::screen::{Screen, Window};
 use utak_skeleton::{grid::{Grid, Connectivity}, ridge, skel3::RidgePoints, graph::SkeletalGraph, pathgraph::PathGraph};
@@ -47,6 +47,16 @@ fn main() {
         lap("compute_pruned (whole job, pruned)", &t);
     }
     let pruned = pruned.expect("computed");
+    let mut lean = None;
+    for _ in 0..2 {
+        drop(lean.take());
+        let t = std::time::Instant::now();
+        lean = Some(utak_skeleton::Skeleton::compute_without_steps(Grid::from_labels(&labels, w, h).unwrap(), utak_skeleton::Options::default(), 4.0));
+        lap("compute_without_steps (SHAPE's)", &t);
+    }
+    let lean = lean.expect("computed");
+    eprintln!("without steps: graph {} vertices, pathgraph {} edges", lean.graph.len(), lean.pathgraph.edges.len());
+    assert_eq!((lean.graph.components(), lean.graph.cycles()), (pruned.graph.components(), pruned.graph.cycles()));
     assert_eq!(pruned.pathgraph.edges, p2.edges);
     assert_eq!(pruned.graph.pos, g2.pos);
     eprintln!("graph {} -> {} vertices, pathgraph {} -> {} edges ({})", sk_len, g2.len(), sk_edges, p2.edges.len(), p2.vertices.len());

@@ -208,7 +208,17 @@ impl Planner {
         bridge(&screen, &mut on);
         lap("bridge again");
         let cs = screen.window.cell_size();
-        let pathgraph = PathGraph::build(&screen, &cuts, &on, &|c| features.cell_clearance(c) * cs);
+        let mut pathgraph = PathGraph::build(&screen, &cuts, &on, &|c| features.cell_clearance(c) * cs);
+        if pathgraph.cycles() > cuts.holes.len() {
+            // The cells of a crest that bends round a free cell within about a cell can
+            // close a loop round nothing; fill such false holes and thin again (rare: the
+            // pathgraph's cycles are counted for free, the fill costs a pass over the screen).
+            fill_false_holes(&screen, &mut on);
+            crate::pathgraph::thin(&screen, &mut on);
+            bridge(&screen, &mut on);
+            pathgraph = PathGraph::build(&screen, &cuts, &on, &|c| features.cell_clearance(c) * cs);
+            lap("false holes filled");
+        }
         lap("pathgraph");
         Planner { screen, features, skel, cuts, on, pathgraph, passages: Vec::new(), extras: Vec::new(), climbs: Vec::new() }
     }
@@ -606,6 +616,37 @@ fn neighbours(scr: &Screen, c: usize, mut f: impl FnMut(usize)) {
             continue;
         }
         f(scr.index((i + di) as usize, (j + dj) as usize));
+    }
+}
+
+/// Add to the mask every cell it encloses that no obstacle cell (nor the screen's edge) can
+/// reach by side steps outside the mask: a hole of the mask round free cells only, which the
+/// free region does not have.
+fn fill_false_holes(scr: &Screen, on: &mut [bool]) {
+    let (w, h) = (scr.width(), scr.height());
+    let mut reached = vec![false; on.len()];
+    let mut stack: Vec<usize> = Vec::new();
+    for c in 0..on.len() {
+        let (i, j) = (c % w, c / w);
+        if !on[c] && (!scr.is_free(c) || i == 0 || j == 0 || i + 1 == w || j + 1 == h) {
+            reached[c] = true;
+            stack.push(c);
+        }
+    }
+    while let Some(c) = stack.pop() {
+        let (i, j) = (c % w, c / w);
+        let side = [(i > 0).then(|| c - 1), (i + 1 < w).then(|| c + 1), (j > 0).then(|| c - w), (j + 1 < h).then(|| c + w)];
+        for m in side.into_iter().flatten() {
+            if !on[m] && !reached[m] {
+                reached[m] = true;
+                stack.push(m);
+            }
+        }
+    }
+    for c in 0..on.len() {
+        if !reached[c] {
+            on[c] = true;
+        }
     }
 }
 

@@ -85,6 +85,34 @@ pub struct PathGraph {
     pub spur: Vec<bool>,
 }
 
+impl PathGraph {
+    /// Independent cycles: chains + connected components - vertices.
+    ///
+    /// ```
+    /// assert_eq!(utak_shape::pathgraph::PathGraph::default().cycles(), 0);
+    /// ```
+    pub fn cycles(&self) -> usize {
+        let n = self.vertex.len();
+        let mut parent: Vec<usize> = (0..n).collect();
+        fn find(p: &mut [usize], mut a: usize) -> usize {
+            while p[a] != a {
+                p[a] = p[p[a]];
+                a = p[a];
+            }
+            a
+        }
+        let mut comps = n;
+        for ch in &self.chains {
+            let (x, y) = (find(&mut parent, ch.a as usize), find(&mut parent, ch.b as usize));
+            if x != y {
+                parent[x] = y;
+                comps -= 1;
+            }
+        }
+        self.chains.len() + comps - n
+    }
+}
+
 /// Where a skeletal cell lies in the pathgraph.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Place {
@@ -420,12 +448,15 @@ impl PathGraph {
             }
             (len, cl)
         };
-        let attach = |cell: usize, me: u32, outward: bool, virt: &mut Vec<Virt>| -> Option<u32> {
+        // The virtual vertices placed on chains: (vertex, chain, place on it, outward).
+        let mut on_chains: Vec<(u32, u32, usize, bool)> = Vec::new();
+        let mut attach = |cell: usize, me: u32, outward: bool, virt: &mut Vec<Virt>| -> Option<u32> {
             match self.place.get(&(cell as u32))? {
                 Place::Vertex(v) => Some(*v),
                 Place::Chain(c, m) => {
                     let ch = &self.chains[*c as usize];
                     let m = *m as usize;
+                    on_chains.push((me, *c, m, outward));
                     let va = self.vertex[ch.a as usize];
                     let vb = self.vertex[ch.b as usize];
                     let mut to_a: Vec<u32> = ch.cells[..=m].iter().rev().copied().collect();
@@ -474,16 +505,20 @@ impl PathGraph {
             virt.push((ends[0], ends[1], vec![x.marker(true)], x.len, x.clear, x.word.clone()));
             virt.push((ends[1], ends[0], vec![x.marker(false)], x.len, x.clear, back));
         }
-        // Both ends on one chain: the direct way along it too.
-        if let (Some(Place::Chain(c1, m1)), Some(Place::Chain(c2, m2))) = (self.place.get(&(s as u32)), self.place.get(&(t as u32))) {
-            if c1 == c2 {
-                let ch = &self.chains[*c1 as usize];
-                let (m1, m2) = (*m1 as usize, *m2 as usize);
+        // Two virtual vertices on one chain (the start, the goal, a passage's ends): the
+        // direct way along it too. Without it a route between them would pass a chain end
+        // twice, which a simple route may not: on a lone loop (one vertex) no route was left.
+        for &(a, c1, m1, out_a) in &on_chains {
+            for &(b, c2, m2, out_b) in &on_chains {
+                if c1 != c2 || a == b || !out_a || out_b {
+                    continue;
+                }
+                let ch = &self.chains[c1 as usize];
                 let path: Vec<u32> = if m1 <= m2 { ch.cells[m1..=m2].to_vec() } else { ch.cells[m2..=m1].iter().rev().copied().collect() };
                 let (len, cl) = seg(&path);
                 let word = word_of(&path);
                 let inner = if path.len() >= 2 { path[1..path.len() - 1].to_vec() } else { vec![] };
-                virt.push((vs, vt, inner, len, cl, word));
+                virt.push((a, b, inner, len, cl, word));
             }
         }
         let cell_of = |v: u32| -> usize {

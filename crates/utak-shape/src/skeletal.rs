@@ -29,10 +29,10 @@ pub trait Skeletal: Send + Sync {
     fn contacts(&self, idx: usize, out: &mut Vec<(i64, i64)>);
 }
 
-/// The thesis's skeleton (SKEL-3 on the 8-connected network, V.2.4-V.2.5, pruned as in
-/// V.2.7) from `utak-skeleton`, seen as cells: a cell is skeletal when a vertex of the pruned
-/// skeletal graph (a ridge cell at its centre, a constructed ridge point on one of its edges,
-/// a connector or a junction set) rounds to it.
+/// The thesis's skeleton (SKEL-3 on the 8-connected network, V.2.4-V.2.5, without its
+/// digitisation steps and pruned as in V.2.7) from `utak-skeleton`, seen as cells: a cell is
+/// skeletal when a vertex of the skeletal graph (a ridge cell at its centre, a constructed
+/// ridge point on one of its edges, a connector or a junction set) rounds to it.
 ///
 /// ```
 /// use utak_shape::{screen::{Screen, Window}, skeletal::{ThesisSkeleton, Skeletal}};
@@ -44,8 +44,9 @@ pub trait Skeletal: Send + Sync {
 /// ```
 #[derive(Clone, Debug)]
 pub struct ThesisSkeleton {
-    /// The skeleton itself: heights, contacts, ridge points, and the graph and pathgraph
-    /// pruned at [`ThesisSkeleton::bay`] ([`utak_skeleton::Skeleton::compute_pruned`]).
+    /// The skeleton itself: heights, contacts, ridge points, and the graph and pathgraph,
+    /// without step points and pruned at [`ThesisSkeleton::bay`]
+    /// ([`utak_skeleton::Skeleton::compute_without_steps`]; with no bay, the full skeleton).
     pub skeleton: utak_skeleton::Skeleton,
     /// The bay size it was pruned with (`None`: not pruned).
     pub bay: Option<f64>,
@@ -59,13 +60,14 @@ impl ThesisSkeleton {
     /// digitisation steps (contacts about three cells apart) and nothing wider.
     pub const BAY: f64 = 4.0;
 
-    /// SKEL-3 of a screen, pruned at [`ThesisSkeleton::BAY`]. Each obstacle cell is labelled
-    /// with its first object, the verge as object 1.
+    /// SKEL-3 of a screen without step points, pruned at [`ThesisSkeleton::BAY`]. Each
+    /// obstacle cell is labelled with its first object, the verge as object 1.
     pub fn new(scr: &Screen) -> crate::Result<ThesisSkeleton> {
         ThesisSkeleton::with_bay(scr, Some(ThesisSkeleton::BAY))
     }
 
-    /// SKEL-3 of a screen, pruned at bay size `bay` (`None`: every branch kept).
+    /// SKEL-3 of a screen without its step points, pruned at bay size `bay` (`None`: the full
+    /// skeleton, every branch kept).
     ///
     /// ```
     /// use utak_shape::{screen::{Screen, Window}, skeletal::ThesisSkeleton, P2};
@@ -89,12 +91,13 @@ impl ThesisSkeleton {
         let grid = utak_skeleton::grid::Grid::from_labels(&labels, w, h).map_err(crate::ShapeError)?;
         let o = utak_skeleton::Options::default();
         let sk = match bay {
-            Some(b) => utak_skeleton::Skeleton::compute_pruned(grid, o, b),
+            Some(b) => utak_skeleton::Skeleton::compute_without_steps(grid, o, b),
             None => utak_skeleton::Skeleton::compute(grid, o),
         };
         let mut mask = vec![false; w * h];
         // Each vertex marks the cell it rounds to: graph neighbours are at most about half a
-        // cell apart, so their cells stay 8-adjacent and the mask stays connected.
+        // cell apart, so their cells stay 8-adjacent and the mask stays connected (a loop
+        // it may close round a free cell is the planner's to undo).
         for p in &sk.graph.pos {
             let (i, j) = (p[0].round(), p[1].round());
             if i >= 0.0 && j >= 0.0 && (i as usize) < w && (j as usize) < h {

@@ -31,6 +31,7 @@ pub mod ridge;
 pub mod skel1;
 pub mod skel2;
 pub mod skel3;
+pub mod steps;
 #[cfg(test)]
 mod reference;
 
@@ -154,7 +155,7 @@ impl Skeleton {
     /// assert_eq!(sk.height(0, 0), 1.0);
     /// ```
     pub fn compute(grid: Grid, o: Options) -> Skeleton {
-        Skeleton::compute_with(grid, o, None)
+        Skeleton::compute_with(grid, o, None, false)
     }
 
     /// [`Skeleton::compute`] with the graph and pathgraph pruned at bay size `bay` (V.2.7):
@@ -178,16 +179,53 @@ impl Skeleton {
     /// When `bay` is not a finite number `>= 0`.
     pub fn compute_pruned(grid: Grid, o: Options, bay: f64) -> Skeleton {
         assert!(bay.is_finite() && bay >= 0.0, "bay {bay} must be a finite number >= 0");
-        Skeleton::compute_with(grid, o, Some(bay))
+        Skeleton::compute_with(grid, o, Some(bay), false)
     }
 
-    fn compute_with(grid: Grid, o: Options, bay: Option<f64>) -> Skeleton {
+    /// [`Skeleton::compute_pruned`] with the *step points* dropped before ridge-following:
+    /// the ridge cells and constructed points whose contacts all belong to one object and lie
+    /// within `bay` of each other ([`steps`]). They are not anchors of the thinning, so the
+    /// branches they would grow (almost all of SKEL-3's on slanted edges) are never built;
+    /// the rest is pruned by V.2.7's rules at the same bay. `ridge` and `points` hold the
+    /// ridge points kept. The graph has the components and cycles of the free region, like
+    /// every skeleton here; where a step point lies on a crest that stays (a gap narrower
+    /// than `bay` between two faces of one object) the crest is made of connectors, which
+    /// the thinning leaves along its highest cells. SHAPE's planner uses this skeleton: on
+    /// its cluttered screens it is about a third faster than [`Skeleton::compute_pruned`],
+    /// with the same routes (BENCHMARKS.md, "SHAPE").
+    ///
+    /// ```
+    /// use utak_skeleton::{Skeleton, Options, grid::Grid};
+    /// // A room with a slanted wall: its digitisation steps grow no branches.
+    /// let (w, h) = (40, 24);
+    /// let img: Vec<i32> = (0..w * h).map(|k| ((k % w) * 2 + 10 < (k / w) * 5) as i32).collect();
+    /// let grid = || Grid::from_labels(&img, w, h).unwrap();
+    /// let lean = Skeleton::compute_without_steps(grid(), Options::default(), 4.0);
+    /// let pruned = Skeleton::compute_pruned(grid(), Options::default(), 4.0);
+    /// assert!(lean.graph.len() <= pruned.graph.len());
+    /// assert_eq!(lean.graph.cycles(), pruned.graph.cycles());
+    /// assert_eq!(lean.graph.components(), pruned.graph.components());
+    /// ```
+    ///
+    /// # Panics
+    ///
+    /// When `bay` is not a finite number `>= 0`.
+    pub fn compute_without_steps(grid: Grid, o: Options, bay: f64) -> Skeleton {
+        assert!(bay.is_finite() && bay >= 0.0, "bay {bay} must be a finite number >= 0");
+        Skeleton::compute_with(grid, o, Some(bay), true)
+    }
+
+    /// The skeleton, pruned at `bay` when given, without step points when `steps` (at that
+    /// bay).
+    fn compute_with(grid: Grid, o: Options, bay: Option<f64>, steps: bool) -> Skeleton {
         let serial = !o.parallel && o.connectivity != Connectivity::Euclidean;
-        // SKEL-3's scans also do the coarse pass's first stage (its anchors are SKEL-3's).
+        let step_bay = bay.filter(|_| steps);
+        // SKEL-3's scans also do the coarse pass's first stage (its anchors are SKEL-3's),
+        // and leave out the step points.
         let mut rows = None;
         let (heights, contacts, fused) = if serial && o.algorithm != Algorithm::Skel1 {
             let skel3 = o.algorithm == Algorithm::Skel3;
-            let (h, c, r, p, b) = RidgePoints::scans_banded(&grid, o.connectivity, skel3);
+            let (h, c, r, p, b) = RidgePoints::scans_banded(&grid, o.connectivity, skel3, step_bay);
             rows = b;
             (h, c, Some((r, p)))
         } else if serial {
@@ -201,7 +239,8 @@ impl Skeleton {
             let (h, c) = euclid::heights_and_contacts(&grid);
             (h, c, None)
         };
-        let (ridge, points) = match (o.algorithm, fused) {
+        let from_scans = fused.is_some();
+        let (mut ridge, mut points) = match (o.algorithm, fused) {
             (Algorithm::Skel1, _) => (skel1::skel1_points(&grid, &heights, o.connectivity), None),
             (Algorithm::Skel2, Some((r, _))) => (r, None),
             (Algorithm::Skel3, Some((r, p))) => (r, Some(p)),
@@ -216,6 +255,10 @@ impl Skeleton {
                 (r, Some(p))
             }
         };
+        // The fused scans left them out already.
+        if let (Some(b), false) = (step_bay, from_scans) {
+            steps::Steps::new(b).drop_steps(&grid, &contacts, &mut ridge, points.as_mut());
+        }
         let mut hg = HalfGrid::new(&grid);
         let band = match rows {
             Some(rows) => rows.finish(&grid),

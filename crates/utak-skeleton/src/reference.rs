@@ -559,7 +559,7 @@ fn stages_match_the_reference() {
                 "seed {seed}"
             );
             // The coarse pass's first stage done inside the scans gives the same band.
-            if let (_, _, _, _, Some(rows)) = RidgePoints::scans_banded(&g, conn, true) {
+            if let (_, _, _, _, Some(rows)) = RidgePoints::scans_banded(&g, conn, true, None) {
                 let banded: Vec<bool> = rows.finish(&g).iter().map(|&s| s & crate::ridge::IN != 0).collect();
                 assert_eq!(banded, crate::ridge::coarse(&g, &h1, &r1, Some(&p1)), "seed {seed}");
             }

@@ -3,6 +3,7 @@
 use crate::contact::{neighbourly_cells, neighbourly_sets, Contacts};
 use crate::grid::Grid;
 use crate::ridge::CoarseRows;
+use crate::steps::Steps;
 
 /// Whether the contact sets of cells `q` and `p` are not neighbourly; the common case, one
 /// contact on each side, without building slices. A function (not a closure) so that it is
@@ -26,17 +27,27 @@ struct PairTests<'a> {
     south: &'a mut [bool],
     /// The coarse pass's first stage, done a row behind (see [`CoarseRows`]).
     band: Option<(&'a Grid, CoarseRows)>,
+    /// Step points are not kept (see [`crate::steps`]).
+    steps: Option<(&'a Grid, Steps)>,
+}
+
+impl PairTests<'_> {
+    /// Whether `cells` make a step point that is not kept (never without `steps`).
+    #[inline(always)]
+    fn step(&mut self, c: &Contacts, cells: &[usize]) -> bool {
+        self.steps.as_mut().is_some_and(|(g, s)| s.is_step(g, c, cells))
+    }
 }
 
 impl crate::contact::CellDone for PairTests<'_> {
     #[inline(always)]
     fn done(&mut self, c: &Contacts, p: usize) {
         let pw = self.pw;
-        self.cells[p] = c.count(p) > 1;
-        if self.labels[p - 1] == 0 && apart(c, p - 1, p, pw) {
+        self.cells[p] = c.count(p) > 1 && !self.step(c, &[p]);
+        if self.labels[p - 1] == 0 && apart(c, p - 1, p, pw) && !self.step(c, &[p - 1, p]) {
             self.east[p - 1] = true;
         }
-        if self.labels[p - pw] == 0 && apart(c, p - pw, p, pw) {
+        if self.labels[p - pw] == 0 && apart(c, p - pw, p, pw) && !self.step(c, &[p - pw, p]) {
             self.south[p - pw] = true;
         }
     }
@@ -128,17 +139,19 @@ impl RidgePoints {
         g: &Grid,
         conn: crate::grid::Connectivity,
     ) -> (crate::skel1::Heights, Contacts, Vec<bool>, RidgePoints) {
-        let (h, c, cells, pts, _) = RidgePoints::scans_banded(g, conn, false);
+        let (h, c, cells, pts, _) = RidgePoints::scans_banded(g, conn, false, None);
         (h, c, cells, pts)
     }
 
     /// [`RidgePoints::scans`], and with `band` also the first stage of ridge-following's
-    /// coarse pass where the fused 8-connected scans can do it on their way.
+    /// coarse pass where the fused 8-connected scans can do it on their way; with `steps`
+    /// (a bay size) the step points are left out of the ridge cells and points.
     #[allow(clippy::type_complexity)]
     pub(crate) fn scans_banded(
         g: &Grid,
         conn: crate::grid::Connectivity,
         band: bool,
+        steps: Option<f64>,
     ) -> (crate::skel1::Heights, Contacts, Vec<bool>, RidgePoints, Option<CoarseRows>) {
         let n = g.labels.len();
         let pw = g.pw;
@@ -148,17 +161,20 @@ impl RidgePoints {
         if conn == crate::grid::Connectivity::C8 && g.w + g.h < (1 << 15) {
             // The fused 8-connected scans, with the pair tests inlined into their last scan.
             let band = band.then(|| (g, CoarseRows::new(g)));
-            let mut t = PairTests { labels: &g.labels, pw, cells: &mut cells, east: &mut east, south: &mut south, band };
+            let steps = steps.map(|b| (g, Steps::new(b)));
+            let mut t = PairTests { labels: &g.labels, pw, cells: &mut cells, east: &mut east, south: &mut south, band, steps };
             let (h, c) = Contacts::scans8(g, &mut t);
             let rows = t.band.map(|(_, b)| b);
             return (h, c, cells, RidgePoints { east, south }, rows);
         }
+        let mut steps = steps.map(Steps::new);
+        let mut step = |c: &Contacts, cells: &[usize]| steps.as_mut().is_some_and(|s| s.is_step(g, c, cells));
         let (h, c) = Contacts::scans(g, conn, |c, p| {
-            cells[p] = c.count(p) > 1;
-            if g.labels[p - 1] == 0 && apart(c, p - 1, p, pw) {
+            cells[p] = c.count(p) > 1 && !step(c, &[p]);
+            if g.labels[p - 1] == 0 && apart(c, p - 1, p, pw) && !step(c, &[p - 1, p]) {
                 east[p - 1] = true;
             }
-            if g.labels[p - pw] == 0 && apart(c, p - pw, p, pw) {
+            if g.labels[p - pw] == 0 && apart(c, p - pw, p, pw) && !step(c, &[p - pw, p]) {
                 south[p - pw] = true;
             }
         });

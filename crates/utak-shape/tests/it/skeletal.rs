@@ -28,24 +28,7 @@ fn the_planners_pathgraph_has_one_cycle_per_hole() {
         let scr = screen(&objs, 60.0, 2.0);
         let p = Planner::new(scr).unwrap();
         let pg = &p.pathgraph;
-        let n = pg.vertex.len();
-        let mut parent: Vec<usize> = (0..n).collect();
-        fn find(p: &mut [usize], mut a: usize) -> usize {
-            while p[a] != a {
-                p[a] = p[p[a]];
-                a = p[a];
-            }
-            a
-        }
-        let mut comps = n;
-        for ch in &pg.chains {
-            let (x, y) = (find(&mut parent, ch.a as usize), find(&mut parent, ch.b as usize));
-            if x != y {
-                parent[x] = y;
-                comps -= 1;
-            }
-        }
-        let cycles = pg.chains.len() + comps - n;
+        let cycles = pg.cycles();
         // Every vertex is a choice point or an end (a lone loop's vertex aside).
         assert!(pg.at.iter().all(|a| a.len() != 2 || a[0].0 == a[1].0), "seed {seed}: a vertex of degree 2");
         assert_eq!(cycles, p.cuts.holes.len(), "seed {seed}");

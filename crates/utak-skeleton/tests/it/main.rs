@@ -5,5 +5,6 @@ mod csquares;
 mod figures;
 mod heights;
 mod parallel;
+mod steps;
 mod symmetry;
 mod topology;

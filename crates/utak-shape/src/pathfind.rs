@@ -200,6 +200,7 @@ impl Planner {
             }
         };
         let mut on: Vec<bool> = (0..w * h).map(|idx| screen.is_free(idx) && skel.is_skeletal(idx)).collect();
+        fill_pinholes(&screen, &mut on);
         lap("mask");
         bridge(&screen, &mut on);
         lap("bridge");
@@ -210,9 +211,8 @@ impl Planner {
         let cs = screen.window.cell_size();
         let mut pathgraph = PathGraph::build(&screen, &cuts, &on, &|c| features.cell_clearance(c) * cs);
         if pathgraph.cycles() > cuts.holes.len() {
-            // The cells of a crest that bends round a free cell within about a cell can
-            // close a loop round nothing; fill such false holes and thin again (rare: the
-            // pathgraph's cycles are counted for free, the fill costs a pass over the screen).
+            // A false hole wider than a pinhole (none seen yet): fill and thin again. The
+            // pathgraph's cycles are counted for free; the fill costs passes over the screen.
             fill_false_holes(&screen, &mut on);
             crate::pathgraph::thin(&screen, &mut on);
             bridge(&screen, &mut on);
@@ -619,6 +619,28 @@ fn neighbours(scr: &Screen, c: usize, mut f: impl FnMut(usize)) {
     }
 }
 
+/// Add to the mask each free cell whose four side neighbours are all in it: the cells of a
+/// crest that bends round a free cell within about a cell close such a loop round nothing
+/// (the free region has no hole there). Looked for next to the mask's cells only.
+fn fill_pinholes(scr: &Screen, on: &mut [bool]) {
+    let (w, h) = (scr.width(), scr.height());
+    let mut holes = Vec::new();
+    for m in (0..on.len()).filter(|&m| on[m]) {
+        // A pinhole has a mask cell to its west: look east of each mask cell.
+        let (i, j) = (m % w + 1, m / w);
+        if i + 1 >= w || j == 0 || j + 1 >= h {
+            continue;
+        }
+        let c = m + 1;
+        if !on[c] && scr.is_free(c) && on[c + 1] && on[c - w] && on[c + w] {
+            holes.push(c);
+        }
+    }
+    for c in holes {
+        on[c] = true;
+    }
+}
+
 /// Add to the mask every cell it encloses that no obstacle cell (nor the screen's edge) can
 /// reach by side steps outside the mask: a hole of the mask round free cells only, which the
 /// free region does not have.
@@ -723,5 +745,58 @@ fn bridge(scr: &Screen, on: &mut [bool]) {
             let moved = std::mem::take(&mut members[k]);
             members[into as usize].extend(moved);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::screen::Window;
+
+    /// A 12x9 room with one 2x2 block at cells (2..4, 3..5).
+    fn room() -> Screen {
+        let block = vec![P2::new(2.0, 3.0), P2::new(4.0, 3.0), P2::new(4.0, 5.0), P2::new(2.0, 5.0)];
+        Screen::from_polygons(&[("block".into(), block)], Window::bounds(0.0, 0.0, 12.0, 9.0, 1.0)).unwrap()
+    }
+
+    /// The cells of the ring of cells round the rectangle `i0..=i1 x j0..=j1`.
+    fn ring(scr: &Screen, on: &mut [bool], (i0, i1, j0, j1): (usize, usize, usize, usize)) {
+        for j in j0..=j1 {
+            for i in i0..=i1 {
+                if i == i0 || i == i1 || j == j0 || j == j1 {
+                    on[scr.index(i, j)] = true;
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn false_holes_are_filled_and_holes_round_obstacles_kept() {
+        let scr = room();
+        assert!(!scr.is_free(scr.index(2, 3)) && scr.is_free(scr.index(8, 4)));
+        let mut on = vec![false; scr.width() * scr.height()];
+        ring(&scr, &mut on, (1, 4, 2, 5)); // round the block
+        ring(&scr, &mut on, (6, 9, 2, 5)); // round four free cells
+        let before = on.clone();
+        fill_false_holes(&scr, &mut on);
+        for j in 0..scr.height() {
+            for i in 0..scr.width() {
+                let c = scr.index(i, j);
+                let inside_free_ring = (7..=8).contains(&i) && (3..=4).contains(&j);
+                assert_eq!(on[c], before[c] || inside_free_ring, "cell ({i}, {j})");
+            }
+        }
+    }
+
+    #[test]
+    fn pinholes_are_filled() {
+        let scr = room();
+        let mut on = vec![false; scr.width() * scr.height()];
+        ring(&scr, &mut on, (6, 8, 5, 7)); // round the free cell (7, 6)
+        ring(&scr, &mut on, (1, 4, 2, 5)); // round the block: two obstacle cells wide, kept
+        let before = on.clone();
+        fill_pinholes(&scr, &mut on);
+        let filled: Vec<usize> = (0..on.len()).filter(|&c| on[c] != before[c]).collect();
+        assert_eq!(filled, vec![scr.index(7, 6)]);
     }
 }

@@ -24,6 +24,28 @@ fn main() {
         }
         eprintln!("k=1 {tighten:?}: {:.4}s a query", t.elapsed().as_secs_f64() / 20.0);
     }
+    // Random queries as in benchmarks/bench_shape.py (clearance >= 3), `K` routes each.
+    let k: usize = std::env::var("K").ok().and_then(|v| v.parse().ok()).unwrap_or(1);
+    let mut seed = 7u64;
+    let mut rnd = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        4.0 + 1016.0 * ((seed >> 11) as f64 / (1u64 << 53) as f64)
+    };
+    let mut qs = Vec::new();
+    while qs.len() < 100 {
+        let (a, b) = (P2::new(rnd(), rnd()), P2::new(rnd(), rnd()));
+        if p.screen.cartesian.distance(a) >= 3.0 && p.screen.cartesian.distance(b) >= 3.0 {
+            qs.push(Query::new(a, b).k(k));
+        }
+    }
+    let repeat: usize = std::env::var("REPEAT").ok().and_then(|v| v.parse().ok()).unwrap_or(1);
+    let t = std::time::Instant::now();
+    for _ in 0..repeat {
+        for q in &qs {
+            p.find(q).unwrap();
+        }
+    }
+    eprintln!("k={k}, 100 random queries: {:.1} us a query", 1e4 * t.elapsed().as_secs_f64() / repeat as f64);
     let loops: usize = std::env::var("LOOPS").ok().and_then(|v| v.parse().ok()).unwrap_or(20);
     let t = std::time::Instant::now();
     for k in 0..loops {

@@ -559,13 +559,14 @@ impl Planner {
             contacts.clear();
             let idx = scr.index(xy[m].0 as usize, xy[m].1 as usize);
             self.skel.contacts(idx, &mut contacts);
-            // Nearest (distance, object) seen on each side.
-            let mut left: Option<(f64, u32)> = None;
-            let mut right: Option<(f64, u32)> = None;
+            // Nearest (squared distance, object) seen on each side; a contact seen twice
+            // changes nothing.
+            let mut left: Option<(i64, u32)> = None;
+            let mut right: Option<(i64, u32)> = None;
             for &(ci, cj) in &contacts {
-                let v = ((ci - xy[m].0) as f64, (cj - xy[m].1) as f64);
-                let side = d.0 * v.1 - d.1 * v.0;
-                let dist = (v.0 * v.0 + v.1 * v.1).sqrt();
+                let v = (ci - xy[m].0, cj - xy[m].1);
+                let side = d.0 * v.1 as f64 - d.1 * v.0 as f64;
+                let dist = v.0 * v.0 + v.1 * v.1;
                 let id = scr.labels_at(ci, cj).first().copied().unwrap_or(VERGE);
                 let slot = if side > 0.0 { &mut left } else if side < 0.0 { &mut right } else { continue };
                 if slot.is_none_or(|s| dist < s.0) {

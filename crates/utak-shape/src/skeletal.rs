@@ -25,7 +25,8 @@ pub trait Skeletal: Send + Sync {
     fn quench(&self, idx: usize) -> f64;
     /// Whether a cell is on the skeleton.
     fn is_skeletal(&self, idx: usize) -> bool;
-    /// Push the contact cells of a cell (screen coordinates; off the screen is the frame).
+    /// Push the contact cells of a cell (screen coordinates; off the screen is the frame),
+    /// possibly some more than once.
     fn contacts(&self, idx: usize, out: &mut Vec<(i64, i64)>);
 }
 
@@ -143,12 +144,7 @@ impl Skeletal for ThesisSkeleton {
             if !g.is_free(p) {
                 continue;
             }
-            for &c in self.skeleton.contacts.get(p) {
-                let xy = g.coords(c as usize);
-                if !out.contains(&xy) {
-                    out.push(xy);
-                }
-            }
+            out.extend(self.skeleton.contacts.get(p).iter().map(|&c| g.coords(c as usize)));
         }
     }
 }

@@ -191,7 +191,6 @@ impl Planner {
         Ok(Planner::build(screen, features, cuts, skel))
     }
     fn build(screen: Arc<Screen>, features: FeatureMap, cuts: Cuts, skel: Box<dyn Skeletal>) -> Planner {
-        let (w, h) = (screen.width(), screen.height());
         let timing = std::env::var_os("UTAK_SHAPE_TIMING").is_some();
         let t0 = std::time::Instant::now();
         let lap = |what: &str| {
@@ -199,7 +198,10 @@ impl Planner {
                 eprintln!("planner: {what} at {:.3}s", t0.elapsed().as_secs_f64());
             }
         };
-        let mut on: Vec<bool> = (0..w * h).map(|idx| screen.is_free(idx) && skel.is_skeletal(idx)).collect();
+        let mut on = skel.skeletal_mask();
+        for (o, &c) in on.iter_mut().zip(screen.label_sets().0) {
+            *o &= c == 0;
+        }
         fill_pinholes(&screen, &mut on);
         lap("mask");
         bridge(&screen, &mut on);
@@ -626,7 +628,7 @@ fn neighbours(scr: &Screen, c: usize, mut f: impl FnMut(usize)) {
 fn fill_pinholes(scr: &Screen, on: &mut [bool]) {
     let (w, h) = (scr.width(), scr.height());
     let mut holes = Vec::new();
-    for m in (0..on.len()).filter(|&m| on[m]) {
+    for m in crate::pathgraph::cells_on(on) {
         // A pinhole has a mask cell to its west: look east of each mask cell.
         let (i, j) = (m % w + 1, m / w);
         if i + 1 >= w || j == 0 || j + 1 >= h {
@@ -679,22 +681,23 @@ fn fill_false_holes(scr: &Screen, on: &mut [bool]) {
 /// corner, or a piece of ridge past a gap). The largest piece of each free region finds no
 /// larger one and stays as it is; the search then covers that region once.
 fn bridge(scr: &Screen, on: &mut [bool]) {
-    let n = on.len();
-    let mut comp = vec![u32::MAX; n];
+    // Maps over the mask's cells and the cells searched, not arrays over the screen: on a
+    // 4096² screen three such arrays were 200 MB of fresh pages per call.
+    let mut comp: HashMap<usize, u32> = HashMap::default();
     let mut members: Vec<Vec<usize>> = Vec::new();
     let mut stack = Vec::new();
-    for s in 0..n {
-        if !on[s] || comp[s] != u32::MAX {
+    for s in crate::pathgraph::cells_on(on) {
+        if comp.contains_key(&s) {
             continue;
         }
         let id = members.len() as u32;
         let mut cells = vec![s];
-        comp[s] = id;
+        comp.insert(s, id);
         stack.push(s);
         while let Some(c) = stack.pop() {
             neighbours(scr, c, |m| {
-                if on[m] && comp[m] == u32::MAX {
-                    comp[m] = id;
+                if on[m] && !comp.contains_key(&m) {
+                    comp.insert(m, id);
                     cells.push(m);
                     stack.push(m);
                 }
@@ -706,42 +709,38 @@ fn bridge(scr: &Screen, on: &mut [bool]) {
     let rank: Vec<(usize, u32)> = members.iter().enumerate().map(|(k, m)| (m.len(), k as u32)).collect();
     let mut order: Vec<usize> = (0..members.len()).collect();
     order.sort_by_key(|&k| rank[k]);
-    // Breadth-first search state reused between pieces: a generation stamp per cell.
-    let mut stamp = vec![0u32; n];
-    let mut prev = vec![0u32; n];
-    let mut gen = 0u32;
+    // Breadth-first search from each piece: the cell each searched cell was reached from.
+    let mut prev: HashMap<usize, usize> = HashMap::default();
     for &k in order.iter().take(order.len().saturating_sub(1)) {
-        gen += 1;
+        prev.clear();
         let mut queue: VecDeque<usize> = VecDeque::new();
         for &c in &members[k] {
-            stamp[c] = gen;
-            prev[c] = c as u32;
+            prev.insert(c, c);
             queue.push_back(c);
         }
         let mut hit = None;
         while let Some(c) = queue.pop_front() {
-            if on[c] && comp[c] != k as u32 && rank[comp[c] as usize] > rank[k] {
+            if on[c] && comp[&c] != k as u32 && rank[comp[&c] as usize] > rank[k] {
                 hit = Some(c);
                 break;
             }
             neighbours(scr, c, |m| {
-                if stamp[m] != gen {
-                    stamp[m] = gen;
-                    prev[m] = c as u32;
+                prev.entry(m).or_insert_with(|| {
                     queue.push_back(m);
-                }
+                    c
+                });
             });
         }
         if let Some(mut c) = hit {
             // The joined piece takes the rank of the piece it reached.
-            let into = comp[c];
-            while prev[c] as usize != c {
-                c = prev[c] as usize;
+            let into = comp[&c];
+            while prev[&c] != c {
+                c = prev[&c];
                 on[c] = true;
-                comp[c] = into;
+                comp.insert(c, into);
             }
             for &m in &members[k] {
-                comp[m] = into;
+                comp.insert(m, into);
             }
             let moved = std::mem::take(&mut members[k]);
             members[into as usize].extend(moved);

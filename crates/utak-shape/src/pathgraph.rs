@@ -149,6 +149,30 @@ fn crossing_len(scr: &Screen, a: usize, b: usize) -> f64 {
     }
 }
 
+/// The cells set in a mask, ascending. A skeletal mask is nearly all `false`, so it is read
+/// eight cells at a time and empty words are skipped.
+///
+/// ```
+/// let mut on = vec![false; 100];
+/// on[3] = true;
+/// on[97] = true;
+/// assert_eq!(utak_shape::pathgraph::cells_on(&on), vec![3, 97]);
+/// ```
+pub fn cells_on(on: &[bool]) -> Vec<usize> {
+    let mut out = Vec::new();
+    let chunks = on.chunks_exact(8);
+    let tail = on.len() - chunks.remainder().len();
+    for (k, c) in chunks.enumerate() {
+        // `bool` is one byte, 0 or 1: a word is zero when its eight cells are all off.
+        let word = u64::from_le_bytes(std::array::from_fn(|i| c[i] as u8));
+        if word != 0 {
+            out.extend((0..8).filter(|&i| c[i]).map(|i| 8 * k + i));
+        }
+    }
+    out.extend((tail..on.len()).filter(|&c| on[c]));
+    out
+}
+
 /// Thin a skeletal mask to lines one cell wide, keeping its topology and its line ends.
 ///
 /// Border cells are peeled from the north, south, east and west in turn (a cell goes when
@@ -156,7 +180,7 @@ fn crossing_len(scr: &Screen, a: usize, b: usize) -> f64 {
 /// 8-connectivity number, and it is not a line end), so a band thins to its middle.
 pub fn thin(scr: &Screen, on: &mut [bool]) {
     let w = scr.width();
-    let mut cells: Vec<usize> = (0..on.len()).filter(|&c| on[c]).collect();
+    let mut cells = cells_on(on);
     // Neighbours counter-clockwise from east: x1 = E, x2 = NE, x3 = N, ...
     let ring = [(1i64, 0i64), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1)];
     loop {
@@ -209,13 +233,12 @@ impl PathGraph {
         let mut pg = PathGraph::default();
         let mut nb = Vec::new();
         let mut vid: HashMap<usize, u32> = HashMap::default();
-        for c in 0..on.len() {
-            if on[c] {
-                neighbours(scr, on, c, &mut nb);
-                if nb.len() != 2 {
-                    vid.insert(c, pg.vertex.len() as u32);
-                    pg.vertex.push(c as u32);
-                }
+        let on_cells = cells_on(on);
+        for &c in &on_cells {
+            neighbours(scr, on, c, &mut nb);
+            if nb.len() != 2 {
+                vid.insert(c, pg.vertex.len() as u32);
+                pg.vertex.push(c as u32);
             }
         }
         pg.at = vec![Vec::new(); pg.vertex.len()];
@@ -236,9 +259,14 @@ impl PathGraph {
         // Walk every chain from each vertex; then the loops that have no vertex at all.
         let mut starts: Vec<usize> = pg.vertex.iter().map(|&c| c as usize).collect();
         let mut k = 0;
+        // Orphans are looked for in ascending order; the cells before the cursor stay taken.
+        let mut cursor = 0;
         loop {
             if k == starts.len() {
-                let orphan = (0..on.len()).find(|&c| on[c] && !vid.contains_key(&c) && !visited.contains(&c));
+                while cursor < on_cells.len() && (vid.contains_key(&on_cells[cursor]) || visited.contains(&on_cells[cursor])) {
+                    cursor += 1;
+                }
+                let orphan = on_cells.get(cursor).copied();
                 match orphan {
                     Some(c) => {
                         vid.insert(c, pg.vertex.len() as u32);

@@ -25,6 +25,12 @@ pub trait Skeletal: Send + Sync {
     fn quench(&self, idx: usize) -> f64;
     /// Whether a cell is on the skeleton.
     fn is_skeletal(&self, idx: usize) -> bool;
+    /// The skeletal cells, row-major (by default asked of [`Skeletal::is_skeletal`] one by
+    /// one).
+    fn skeletal_mask(&self) -> Vec<bool> {
+        let (w, h) = self.dims();
+        (0..w * h).map(|c| self.is_skeletal(c)).collect()
+    }
     /// Push the contact cells of a cell (screen coordinates; off the screen is the frame),
     /// possibly some more than once.
     fn contacts(&self, idx: usize, out: &mut Vec<(i64, i64)>);
@@ -88,8 +94,8 @@ impl ThesisSkeleton {
         }
         let (w, h) = (scr.width(), scr.height());
         let (cells, sets) = scr.label_sets();
-        let labels: Vec<i32> = cells.iter().map(|&c| if c == 0 { 0 } else { sets[c as usize][0] as i32 + 1 }).collect();
-        let grid = utak_skeleton::grid::Grid::from_labels(&labels, w, h).map_err(crate::ShapeError)?;
+        let label = |k: usize| if cells[k] == 0 { 0 } else { sets[cells[k] as usize][0] as i32 + 1 };
+        let grid = utak_skeleton::grid::Grid::from_fn(w, h, label).map_err(crate::ShapeError)?;
         let o = utak_skeleton::Options::default();
         let sk = match bay {
             Some(b) => utak_skeleton::Skeleton::compute_without_steps(grid, o, b),
@@ -134,6 +140,9 @@ impl Skeletal for ThesisSkeleton {
     }
     fn is_skeletal(&self, idx: usize) -> bool {
         self.mask[idx]
+    }
+    fn skeletal_mask(&self) -> Vec<bool> {
+        self.mask.clone()
     }
     fn contacts(&self, idx: usize, out: &mut Vec<(i64, i64)>) {
         let g = &self.skeleton.grid;

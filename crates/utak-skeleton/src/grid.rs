@@ -113,19 +113,37 @@ impl Grid {
         if labels.len() != w * h {
             return Err(format!("labels has {} cells, expected {}x{}", labels.len(), w, h));
         }
+        Grid::from_fn(w, h, |k| labels[k])
+    }
+
+    /// Build from the label `f(k)` of each cell `k = j*w + i`, as [`Grid::from_labels`] does
+    /// from an array (for a caller whose labels are not one yet: no array in between).
+    ///
+    /// ```
+    /// use utak_skeleton::grid::Grid;
+    /// let g = Grid::from_fn(3, 2, |k| (k == 4) as i32).unwrap();
+    /// assert_eq!(g.label(1, 1), 1);
+    /// assert!(Grid::from_fn(2, 2, |k| -(k as i32)).is_err());
+    /// ```
+    pub fn from_fn(w: usize, h: usize, f: impl Fn(usize) -> i32) -> Result<Grid, String> {
         if w >= (1 << 20) || h >= (1 << 20) || (w + 2 * PAD) * (h + 2 * PAD) >= (1 << 30) {
             return Err(format!("image {w}x{h} is too large"));
-        }
-        if let Some(bad) = labels.iter().find(|&&l| l < 0) {
-            return Err(format!("labels must be >= 0 (0 = free), found {bad}"));
         }
         let pw = w + 2 * PAD;
         let ph = h + 2 * PAD;
         let mut padded = crate::pool::take_stale(pw * ph);
         fill_ring(&mut padded, pw, ph, OUTSIDE);
+        let mut least = 0;
         for j in 0..h {
-            let row = (j + PAD) * pw + PAD;
-            padded[row..row + w].copy_from_slice(&labels[j * w..(j + 1) * w]);
+            let row = &mut padded[(j + PAD) * pw + PAD..][..w];
+            for (i, x) in row.iter_mut().enumerate() {
+                *x = f(j * w + i);
+                least = least.min(*x);
+            }
+        }
+        if least < 0 {
+            crate::pool::give(padded);
+            return Err(format!("labels must be >= 0 (0 = free), found {least}"));
         }
         Ok(Grid { w, h, pw, ph, labels: padded })
     }

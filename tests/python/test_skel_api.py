@@ -132,6 +132,33 @@ def test_prune_keeps_topology_and_drops_branches() -> None:
     assert nx.is_connected(g1)
 
 
+def test_without_steps_keeps_topology_and_skips_step_branches() -> None:
+    """SHAPE's skeleton: the step points of the slanted walls grow no branches."""
+    h, w = 50, 70
+    yy, xx = np.mgrid[0:h, 0:w]
+    t = 0.1
+    u = (xx - 35) * np.cos(t) + (yy - 25) * np.sin(t)
+    v = -(xx - 35) * np.sin(t) + (yy - 25) * np.cos(t)
+    img = ((np.abs(u) > 30) | (np.abs(v) > 18)).astype(np.int32)
+    img[20:28, 30:38] = 2
+    full = utak.skeleton(img)
+    lean = utak.skeleton(img, without_steps=4.0)
+    pruned = full.prune(4.0)
+    assert len(lean.graph.pos) <= len(pruned.graph.pos) < len(full.graph.pos)
+    g = lean.graph.to_networkx()
+    assert nx.is_connected(g) and len(nx.cycle_basis(g)) == 1
+    # The same heights and contacts; only ridge points left out, none added.
+    assert np.array_equal(lean.height, full.height)
+    assert not (lean.ridge_cells & ~full.ridge_cells).any()
+    assert lean.ridge_cells.sum() < full.ridge_cells.sum()
+    sk2 = pickle.loads(pickle.dumps(lean.prune(2.0)))
+    assert np.array_equal(sk2.graph.edges, lean.prune(2.0).graph.edges)
+    with pytest.raises(ValueError, match="without_steps"):
+        utak.skeleton(img, without_steps=-1.0)
+    with pytest.raises(TypeError, match="without_steps"):
+        utak.skeleton(img, without_steps=True)  # type: ignore[arg-type]
+
+
 def test_ridge_image_scales() -> None:
     sk = utak.skeleton(room_with_obstacles())
     a = sk.ridge_image()

@@ -25,16 +25,23 @@ fn array2<'py, T: numpy::Element + Copy>(
         .expect("length matches the shape")
 }
 
-/// Compute a skeleton from int32 labels (H, W): 0 free, k > 0 object k.
+/// Compute a skeleton from int32 labels (H, W): 0 free, k > 0 object k; with
+/// `without_steps` (a bay size), without its step points and pruned at that bay.
 #[pyfunction]
-#[pyo3(signature = (labels, connectivity, algorithm, parallel))]
+#[pyo3(signature = (labels, connectivity, algorithm, parallel, without_steps=None))]
 fn skeleton_compute(
     py: Python<'_>,
     labels: PyReadonlyArray2<'_, i32>,
     connectivity: &str,
     algorithm: &str,
     parallel: bool,
+    without_steps: Option<f64>,
 ) -> PyResult<PySkeleton> {
+    if let Some(b) = without_steps.filter(|b| !b.is_finite() || *b < 0.0) {
+        return Err(PyValueError::new_err(format!(
+            "without_steps: expected a bay size, a finite number >= 0, got {b}"
+        )));
+    }
     let conn = Connectivity::parse(connectivity).ok_or_else(|| {
         PyValueError::new_err(format!(
             "connectivity: expected 8, 16 or 'euclidean', got {connectivity:?}"
@@ -61,7 +68,10 @@ fn skeleton_compute(
     }
     .map_err(|e| PyValueError::new_err(format!("image: {e}")))?;
     let o = Options { connectivity: conn, algorithm: alg, parallel };
-    let sk = py.detach(move || Skeleton::compute(grid, o));
+    let sk = py.detach(move || match without_steps {
+        Some(b) => Skeleton::compute_without_steps(grid, o, b),
+        None => Skeleton::compute(grid, o),
+    });
     Ok(PySkeleton { inner: Arc::new(sk) })
 }
 

@@ -51,10 +51,11 @@ class Skeleton:
         algorithm: str,
         parallel: bool,
         bay: float | None = None,
+        without_steps: float | None = None,
     ) -> None:
         self._core = core
         self._labels = labels
-        self._params = (connectivity, algorithm, parallel, bay)
+        self._params = (connectivity, algorithm, parallel, bay, without_steps)
         self._cache: dict[str, Any] = {}
 
     def _get(self, name: str, make: Any) -> Any:
@@ -164,8 +165,8 @@ class Skeleton:
         if isinstance(bay, bool) or not isinstance(bay, (int, float)):
             raise TypeError(f"bay: expected a number, got {type(bay).__name__}")
         core = self._core.prune(float(bay))
-        c, a, p, _ = self._params
-        return Skeleton(core, self._labels, c, a, p, float(bay))
+        c, a, p, _, steps = self._params
+        return Skeleton(core, self._labels, c, a, p, float(bay), steps)
 
     def inter_object_edges(self) -> npt.NDArray[np.int64]:
         """Indices of the pathgraph edges with objects on both sides and none in common:
@@ -205,8 +206,7 @@ class Skeleton:
         return self._core.free_components()
 
     def __reduce__(self) -> tuple[Any, ...]:
-        c, a, p, bay = self._params
-        return (_rebuild, (self._labels, c, a, p, bay))
+        return (_rebuild, (self._labels, *self._params))
 
     def __repr__(self) -> str:
         h, w = self.shape
@@ -218,8 +218,15 @@ class Skeleton:
         )
 
 
-def _rebuild(labels: Any, connectivity: str, algorithm: str, parallel: bool, bay: float | None) -> Skeleton:
-    sk = skeleton(labels, connectivity=connectivity, algorithm=algorithm, parallel=parallel)
+def _rebuild(
+    labels: Any,
+    connectivity: str,
+    algorithm: str,
+    parallel: bool,
+    bay: float | None,
+    without_steps: float | None = None,
+) -> Skeleton:
+    sk = skeleton(labels, connectivity=connectivity, algorithm=algorithm, parallel=parallel, without_steps=without_steps)
     return sk if bay is None else sk.prune(bay)
 
 
@@ -228,6 +235,7 @@ def skeleton(
     connectivity: int | str = 8,
     algorithm: str = "skel3",
     parallel: bool = False,
+    without_steps: float | None = None,
 ) -> Skeleton:
     """Compute the digital skeleton of the free space of an image.
 
@@ -245,6 +253,14 @@ def skeleton(
         whose contact sets are not neighbourly).
     parallel : bool
         Use the data-parallel wavefront variant (V.2.6); the result is identical.
+    without_steps : float, optional
+        A bay size (cells): leave out the *step points* (ridge points whose contacts all
+        lie on one object within the bay of each other, V.2.7's first rule on one point)
+        before ridge-following, so that the branches of digitisation steps are never built,
+        and prune the rest at that bay. SHAPE plans on this skeleton (bay 4); on images of
+        slanted edges it is about twice as fast as ``skeleton(...).prune(bay)``, with the
+        same topology but not the same graph (docs/skeleton.md, "Step points"). ``ridge``
+        and ``ridge_points`` then hold the ridge points kept.
 
     Returns
     -------
@@ -283,6 +299,10 @@ def skeleton(
         raise ValueError(f"algorithm: expected 'skel1', 'skel2' or 'skel3', got {algorithm!r}")
     if not isinstance(parallel, bool):
         raise TypeError(f"parallel: expected a bool, got {type(parallel).__name__}")
+    if without_steps is not None:
+        if isinstance(without_steps, bool) or not isinstance(without_steps, (int, float)):
+            raise TypeError(f"without_steps: expected a number (a bay size) or None, got {type(without_steps).__name__}")
+        without_steps = float(without_steps)
     conn = _CONNECTIVITY[connectivity]
-    core = _core.skeleton_compute(labels, conn, algorithm, parallel)
-    return Skeleton(core, labels, conn, algorithm, parallel)
+    core = _core.skeleton_compute(labels, conn, algorithm, parallel, without_steps)
+    return Skeleton(core, labels, conn, algorithm, parallel, None, without_steps)

@@ -94,7 +94,9 @@ impl ThesisSkeleton {
         }
         let (w, h) = (scr.width(), scr.height());
         let (cells, sets) = scr.label_sets();
-        let label = |k: usize| if cells[k] == 0 { 0 } else { sets[cells[k] as usize][0] as i32 + 1 };
+        // One lookup per cell: each label set's first object + 1 (set 0 is the free cells').
+        let first: Vec<i32> = sets.iter().enumerate().map(|(k, s)| if k == 0 { 0 } else { s[0] as i32 + 1 }).collect();
+        let label = |k: usize| first[cells[k] as usize];
         let grid = utak_skeleton::grid::Grid::from_fn(w, h, label).map_err(crate::ShapeError)?;
         let o = utak_skeleton::Options::default();
         let sk = match bay {

@@ -91,8 +91,18 @@ impl Obstacles {
         if !self.segment_free(a, b) {
             return 0.0;
         }
+        let sb = Aabb::of(&[a, b]);
         let mut d = f64::INFINITY;
         for r in &self.rings {
+            // No point of a ring is nearer than its box: skip a ring whose box is already
+            // as far as the nearest edge found (the verge's frame is always measured).
+            if !r.outside {
+                let gx = (r.bbox.x0 - sb.x1).max(sb.x0 - r.bbox.x1).max(0.0);
+                let gy = (r.bbox.y0 - sb.y1).max(sb.y0 - r.bbox.y1).max(0.0);
+                if gx.hypot(gy) >= d {
+                    continue;
+                }
+            }
             for (c, e) in r.edges() {
                 d = d.min(segment_segment_distance(a, b, c, e));
             }

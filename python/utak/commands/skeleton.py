@@ -21,6 +21,12 @@ def add_parser(subparsers: Any) -> None:
     p.add_argument("--connectivity", default="8", choices=["8", "16", "euclidean"])
     p.add_argument("--algorithm", default="skel3", choices=["skel1", "skel2", "skel3"])
     p.add_argument("--bay", type=float, default=None, help="prune branches with this bay size")
+    p.add_argument(
+        "--without-steps",
+        action="store_true",
+        help="leave out the step points at the bay size (4 by default) before ridge-following, "
+        "then prune at it: the skeleton SHAPE plans on",
+    )
     p.add_argument("--out", default="docs/img", help="output folder for 'compare'")
     p.set_defaults(run=run)
 
@@ -39,9 +45,13 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError(f"image: no such file {str(path)!r}")
     img = np.load(path, allow_pickle=False)
     conn: int | str = args.connectivity if args.connectivity == "euclidean" else int(args.connectivity)
-    sk = skeleton(img, connectivity=conn, algorithm=args.algorithm)
-    if args.bay is not None:
-        sk = sk.prune(args.bay)
+    if args.without_steps:
+        bay = 4.0 if args.bay is None else args.bay
+        sk = skeleton(img, connectivity=conn, algorithm=args.algorithm, without_steps=bay)
+    else:
+        sk = skeleton(img, connectivity=conn, algorithm=args.algorithm)
+        if args.bay is not None:
+            sk = sk.prune(args.bay)
     pg = sk.pathgraph
     print(sk)
     print(f"holes {sk.holes}, free components {sk.components}")

@@ -116,7 +116,8 @@ def test_branch_table_matches_the_pathgraph() -> None:
     assert (t["skeleton-id"] == 0).all()
 
 
-def test_prune_keeps_topology_and_drops_branches() -> None:
+def rotated_room() -> np.ndarray:
+    """A room turned by 0.1 rad (its walls digitise into staircases) with a block in it."""
     h, w = 50, 70
     yy, xx = np.mgrid[0:h, 0:w]
     t = 0.1
@@ -124,7 +125,11 @@ def test_prune_keeps_topology_and_drops_branches() -> None:
     v = -(xx - 35) * np.sin(t) + (yy - 25) * np.cos(t)
     img = ((np.abs(u) > 30) | (np.abs(v) > 18)).astype(np.int32)
     img[20:28, 30:38] = 2
-    sk = utak.skeleton(img)
+    return img
+
+
+def test_prune_keeps_topology_and_drops_branches() -> None:
+    sk = utak.skeleton(rotated_room())
     pr = sk.prune(4.0)
     assert len(pr.pathgraph.edges) < len(sk.pathgraph.edges)
     g0, g1 = sk.graph.to_networkx(), pr.graph.to_networkx()
@@ -134,13 +139,7 @@ def test_prune_keeps_topology_and_drops_branches() -> None:
 
 def test_without_steps_keeps_topology_and_skips_step_branches() -> None:
     """SHAPE's skeleton: the step points of the slanted walls grow no branches."""
-    h, w = 50, 70
-    yy, xx = np.mgrid[0:h, 0:w]
-    t = 0.1
-    u = (xx - 35) * np.cos(t) + (yy - 25) * np.sin(t)
-    v = -(xx - 35) * np.sin(t) + (yy - 25) * np.cos(t)
-    img = ((np.abs(u) > 30) | (np.abs(v) > 18)).astype(np.int32)
-    img[20:28, 30:38] = 2
+    img = rotated_room()
     full = utak.skeleton(img)
     lean = utak.skeleton(img, without_steps=4.0)
     pruned = full.prune(4.0)

@@ -267,6 +267,34 @@ pub fn nearest(g: &Grid, conn: Connectivity, p: usize) -> (Exact, Vec<u32>) {
     (best.unwrap(), arg)
 }
 
+/// The room of V.2.7's pruning figure: a 60 x 40 image whose free space is a rectangle
+/// turned by 0.08 rad, so that its walls digitise into staircases.
+pub fn rotated_room() -> Image {
+    let (w, h) = (60, 40);
+    let t: f64 = 0.08;
+    let (c, s) = (t.cos(), t.sin());
+    let mut im = Image::new(w, h);
+    for j in 0..h {
+        for i in 0..w {
+            let (dx, dy) = (i as f64 - 30.0, j as f64 - 20.0);
+            if (dx * c + dy * s).abs() > 25.0 || (-dx * s + dy * c).abs() > 14.0 {
+                im.set(i as i64, j as i64, 1);
+            }
+        }
+    }
+    im
+}
+
+/// Number of ends (vertices of degree 1) of a pathgraph.
+pub fn ends(pg: &utak_skeleton::pathgraph::PathGraph) -> usize {
+    let mut d = vec![0; pg.vertices.len()];
+    for e in &pg.edges {
+        d[e[0] as usize] += 1;
+        d[e[1] as usize] += 1;
+    }
+    d.iter().filter(|&&x| x == 1).count()
+}
+
 pub const CONNS: [Connectivity; 3] = [Connectivity::C8, Connectivity::C16, Connectivity::Euclidean];
 
 /// Number of cases for property tests (`UTAK_DEEP=1` for a deep run).

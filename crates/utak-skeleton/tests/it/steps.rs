@@ -51,26 +51,7 @@ fn without_steps_drops_exactly_the_step_points_and_keeps_the_topology() {
 /// branches than pruning leaves, and far fewer vertices are ever built.
 #[test]
 fn a_rotated_room_without_steps_has_no_step_branches() {
-    let (w, h) = (60, 40);
-    let t: f64 = 0.08;
-    let (c, s) = (t.cos(), t.sin());
-    let mut im = Image::new(w, h);
-    for j in 0..h {
-        for i in 0..w {
-            let (dx, dy) = (i as f64 - 30.0, j as f64 - 20.0);
-            if (dx * c + dy * s).abs() > 25.0 || (-dx * s + dy * c).abs() > 14.0 {
-                im.set(i as i64, j as i64, 1);
-            }
-        }
-    }
-    let ends = |pg: &utak_skeleton::pathgraph::PathGraph| {
-        let mut d = vec![0; pg.vertices.len()];
-        for e in &pg.edges {
-            d[e[0] as usize] += 1;
-            d[e[1] as usize] += 1;
-        }
-        d.iter().filter(|&&x| x == 1).count()
-    };
+    let im = rotated_room();
     let full = Skeleton::compute(grid(&im), Options::default());
     let pruned = Skeleton::compute_pruned(grid(&im), Options::default(), 4.0);
     let lean = Skeleton::compute_without_steps(grid(&im), Options::default(), 4.0);

@@ -74,27 +74,8 @@ fn pruning_keeps_topology_and_only_removes_branches() {
 /// little branch; pruning with a bay of four cells removes them (on the 8-connected network the branch of a one-cell step runs along a flat side of the octagonal distance ball, so its two contacts are about three cells apart).
 #[test]
 fn pruning_removes_digitisation_steps_of_a_rotated_room() {
-    let (w, h) = (60, 40);
-    let t: f64 = 0.08;
-    let (c, s) = (t.cos(), t.sin());
-    let mut im = Image::new(w, h);
-    for j in 0..h {
-        for i in 0..w {
-            let (dx, dy) = (i as f64 - 30.0, j as f64 - 20.0);
-            if (dx * c + dy * s).abs() > 25.0 || (-dx * s + dy * c).abs() > 14.0 {
-                im.set(i as i64, j as i64, 1);
-            }
-        }
-    }
-    let sk = Skeleton::compute_labels(&im.labels, w, h, Options::default()).unwrap();
-    let ends = |pg: &utak_skeleton::pathgraph::PathGraph| {
-        let mut d = vec![0; pg.vertices.len()];
-        for e in &pg.edges {
-            d[e[0] as usize] += 1;
-            d[e[1] as usize] += 1;
-        }
-        d.iter().filter(|&&x| x == 1).count()
-    };
+    let im = rotated_room();
+    let sk = Skeleton::compute_labels(&im.labels, im.w, im.h, Options::default()).unwrap();
     let before = ends(&sk.pathgraph);
     let (_, pg) = utak_skeleton::prune::prune(&sk, 4.0);
     let after = ends(&pg);

@@ -87,10 +87,9 @@ fn project(poly: &[P2], cum: &[f64], p: P2, from: f64) -> f64 {
     best.1
 }
 
-/// Describe a route: `sides[m]` are the (left, right) object names of route cell `m` (`String`s
-/// or `&str`s), whose
-/// world centre is `centres[m]`; `poly` is the tightened path. Turns smaller than
-/// `min_turn` degrees are not told.
+/// Describe a route: `sides[m]` are the (left, right) object names (`String`s or `&str`s) of
+/// route cell `m`, whose world centre is `centres[m]`; `poly` is the tightened path. Turns
+/// smaller than `min_turn` degrees are not told.
 pub fn describe<S: AsRef<str> + PartialEq>(sides: &[(S, S)], centres: &[P2], poly: &[P2], min_run: usize, min_turn: f64) -> Vec<Step> {
     assert_eq!(sides.len(), centres.len(), "one side pair per cell");
     let mut cum = vec![0.0];

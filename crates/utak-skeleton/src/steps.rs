@@ -19,12 +19,13 @@ use crate::skel3::RidgePoints;
 ///
 /// ```
 /// use utak_skeleton::{grid::{Grid, Connectivity}, skel1::Heights, contact::Contacts, steps::Steps};
-/// // A cell between two cells of one object two apart, and between two objects.
+/// // The cell at (1, 1) touches object 2 to its west, object 1 to its east (and the outside
+/// // below): its contacts are on several objects, so it is no step point.
 /// let g = Grid::from_labels(&[1, 0, 1, 2, 0, 1], 3, 2).unwrap();
 /// let h = Heights::compute(&g, Connectivity::C8);
 /// let c = Contacts::compute(&g, &h, Connectivity::C8);
 /// let mut s = Steps::new(4.0);
-/// assert!(!s.is_step(&g, &c, &[g.index(1, 1)]));   // objects 2 and 1 (and the outside)
+/// assert!(!s.is_step(&g, &c, &[g.index(1, 1)]));
 /// ```
 #[derive(Clone, Debug)]
 pub struct Steps {

@@ -291,6 +291,13 @@ impl PathGraph {
                     if vi != ni && vj != nj && (on[scr.index(vi, nj)] || on[scr.index(ni, vj)]) {
                         continue;
                     }
+                    // Likewise a square of four skeletal cells (two crests crossing) would close
+                    // a cycle of four round no cell: each such square drops its upper side
+                    // (the upper side of one square is never that of another), so a block of
+                    // them is joined by its columns and its lowest row.
+                    if vj == nj && vj > 0 && on[scr.index(vi, vj - 1)] && on[scr.index(ni, vj - 1)] {
+                        continue;
+                    }
                     if (v as u32) < n as u32 {
                         let (a, b) = (vid[&v], u);
                         let mut word = Vec::new();

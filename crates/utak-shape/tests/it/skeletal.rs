@@ -21,17 +21,21 @@ fn pruning_keeps_the_topology_and_drops_most_branches() {
 
 /// The planner's pathgraph has one independent cycle per hole of the screen (its own holes:
 /// obstacle cells touching at a corner are one), so no class of routes is missing or doubled.
+/// Three resolutions over 300 rooms: among them are crests that bend round a free cell within
+/// a cell (a pinhole of the mask: seed 7 at 2 cells a unit) and crests that cross in a square
+/// of four skeletal cells (seeds 152, 207, 247, 282 at 1, 195 at 2).
 #[test]
 fn the_planners_pathgraph_has_one_cycle_per_hole() {
-    for seed in 0..8u64 {
-        let objs = clutter(seed, 10, 60.0);
-        let scr = screen(&objs, 60.0, 2.0);
-        let p = Planner::new(scr).unwrap();
-        let pg = &p.pathgraph;
-        let cycles = pg.cycles();
-        // Every vertex is a choice point or an end (a lone loop's vertex aside).
-        assert!(pg.at.iter().all(|a| a.len() != 2 || a[0].0 == a[1].0), "seed {seed}: a vertex of degree 2");
-        assert_eq!(cycles, p.cuts.holes.len(), "seed {seed}");
+    for seed in 0..300u64 {
+        for res in [1.0, 2.0, 3.0] {
+            let objs = clutter(seed, 10, 60.0);
+            let scr = screen(&objs, 60.0, res);
+            let p = Planner::new(scr).unwrap();
+            let pg = &p.pathgraph;
+            // Every vertex is a choice point or an end (a lone loop's vertex aside).
+            assert!(pg.at.iter().all(|a| a.len() != 2 || a[0].0 == a[1].0), "seed {seed} res {res}: a vertex of degree 2");
+            assert_eq!(pg.cycles(), p.cuts.holes.len(), "seed {seed} res {res}");
+        }
     }
 }
 

@@ -163,14 +163,22 @@ impl Planner {
         let screen = screen.into();
         let t0 = std::time::Instant::now();
         let since = |t: std::time::Instant| t.elapsed().as_secs_f64();
-        let ((sk, t_sk), (features, t_f, cuts, t_c)) = rayon::join(
-            || (ThesisSkeleton::new(&screen), since(t0)),
-            || {
+        // The skeleton on the calling thread, so that its arrays come from (and go back to,
+        // when the planner is dropped there) that thread's buffer pool: a second screen of
+        // the same size planned from the same thread faults in no fresh pages. The distance
+        // transform and the cuts on a pool of one thread beside it (not the global pool,
+        // whose threads would then compete with the skeleton for the cores).
+        let side = rayon::ThreadPoolBuilder::new().num_threads(1).build().map_err(|e| crate::ShapeError(format!("planner: no thread for the distance transform: {e}")))?;
+        let mut other = None;
+        let (sk, t_sk) = side.in_place_scope(|s| {
+            s.spawn(|_| {
                 let f = FeatureMap::new(&screen.blocked(), screen.width(), screen.height());
                 let t_f = since(t0);
-                (f, t_f, Cuts::new(&screen), since(t0))
-            },
-        );
+                other = Some((f, t_f, Cuts::new(&screen), since(t0)));
+            });
+            (ThesisSkeleton::new(&screen), since(t0))
+        });
+        let (features, t_f, cuts, t_c) = other.expect("the scope waits for its task");
         if std::env::var_os("UTAK_SHAPE_TIMING").is_some() {
             eprintln!(
                 "planner: skeleton {t_sk:.3}s | features {t_f:.3}s, cuts {:.3}s | both {:.3}s",

@@ -2,9 +2,10 @@
 
 One world (a 1024-unit room with 30 random convex obstacles, seeded) is projected at 1024^2
 and 4096^2 cells. For each screen: the planner is built once (the thesis's SKEL-3 skeleton
-pruned at bay 4, the exact distance transform for clearances, holes, pathgraph), then the same 100 random queries are answered by skeletal path-finding
-(k=1 and k=3, exact tightening) and by grid A* (8-connected, octile heuristic), and each
-length is divided by the exact shortest path (visibility graph). Run:
+without step points, pruned at bay 4; the exact distance transform for clearances, holes,
+pathgraph), then the same 100 random queries are answered by skeletal path-finding (k=1 and
+k=3, exact tightening) and by grid A* (8-connected, octile heuristic), and each length is
+divided by the exact shortest path (visibility graph). Run:
 
     .venv/bin/python benchmarks/bench_shape.py [--queries 100] [--only 1024]
 

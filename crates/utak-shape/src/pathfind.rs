@@ -148,8 +148,8 @@ pub struct Planner {
 }
 
 impl Planner {
-    /// Prepare a screen with the thesis's skeleton: SKEL-3, pruned at bay size 4
-    /// ([`ThesisSkeleton`]). The skeleton and the exact distance transform (for clearances)
+    /// Prepare a screen with the thesis's skeleton: SKEL-3 without step points, pruned at bay
+    /// size 4 ([`ThesisSkeleton`]). The skeleton and the exact distance transform (for clearances)
     /// with the holes' cuts are computed side by side on two threads; the result does not
     /// depend on which finishes first.
     ///

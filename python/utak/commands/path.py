@@ -33,7 +33,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--resolution", type=float, default=2.0, help="screen cells per TABLE square (default 2)")
     p.add_argument("--radius", type=float, default=0.0, help="move a circle of this radius (default 0: a point)")
     p.add_argument("--tighten", choices=("exact", "thesis", "none"), default="exact", help="rope-tightening (default exact)")
-    p.add_argument("--skeleton", choices=("skel3",), default="skel3", help="skeleton to search: the thesis's SKEL-3, pruned at bay 4 (the only one)")
+    p.add_argument("--skeleton", choices=("skel3",), default="skel3", help="skeleton to search: the thesis's SKEL-3 without step points, pruned at bay 4 (the only one)")
     p.add_argument("--refine", type=int, default=0, help="re-project where objects touch this many times finer (IV.4.5; default 0: off)")
     p.add_argument("--scale", type=int, default=None, help="pixels per screen cell")
     p.set_defaults(run=run)

@@ -1,7 +1,7 @@
 """SHAPE: the spatial planner of Rowat (1979), chapters IV.4.5 and V.
 
 The Cartesian world is projected through a window onto a :class:`Screen`; on the screen's
-skeleton of free space (the thesis's SKEL-3, pruned as in V.2.7) SHAPE finds routes (:func:`find_path`), tightens them like a rope and
+skeleton of free space (the thesis's SKEL-3 without digitisation steps, pruned as in V.2.7) SHAPE finds routes (:func:`find_path`), tightens them like a rope and
 describes them in the world's terms; it also finds space (:func:`findspace`), the shortest
 distance between two shapes (:func:`shortest_distance`) and nearest-neighbourhood regions
 (:func:`voronoi`). :func:`astar` is the grid baseline of V.1 and :func:`exact_path` the

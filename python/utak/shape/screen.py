@@ -33,8 +33,9 @@ class Screen:
         A bounding polygon: outside it, and on its boundary, is verge.
     skeleton : {"skel3"}, optional
         The skeleton path-finding uses: the thesis's SKEL-3 on the 8-connected network
-        (:func:`utak.skeleton`) with its superfluous digitisation branches pruned at bay size
-        4 (V.2.7). It is the only one; the name is kept so that scripts can say so.
+        (:func:`utak.skeleton` with ``without_steps=4``): the ridge points that only describe
+        digitisation steps left out before ridge-following, the rest pruned at bay size 4
+        (V.2.7). It is the only one; the name is kept so that scripts can say so.
     refine : int, optional
         Where two objects touch on the screen, re-project a small window ``refine`` times
         finer and let routes through any passage found there (IV.4.5); 0 (default) does not.

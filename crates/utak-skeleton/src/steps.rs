@@ -4,7 +4,8 @@
 //! A *step point* is a ridge cell or constructed ridge point whose contact points (those of
 //! its cell, or of both cells of a constructed point) all belong to one object and lie
 //! within the bay size of each other. V.2.7's first rule removes a branch whose contacts stay
-//! within the bay: every vertex of such a branch is a step point. On an image of slanted
+//! within the bay: when they are all on one object (a digitisation step of its edge), every
+//! ridge point of the branch is a step point. On an image of slanted
 //! edges nearly all of SKEL-3's ridge points are step points (on the cluttered 4096² screen
 //! of BENCHMARKS.md, 99.5% of the ridge cells and 83% of the constructed points), so
 //! ridge-following, the skeletal graph and pruning spend most of their time on branches that

@@ -101,12 +101,11 @@ impl Contacts {
         let up = offsets(g, &up);
         let lo = offsets(g, &lo);
         let mut scratch = Vec::with_capacity(64);
-        let mut parents = Vec::with_capacity(16);
         for j in (0..g.h).rev() {
             let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
             for p in (row..row + g.w).rev() {
                 if g.labels[p] == 0 {
-                    c.pass(p, &lo, &exact, false, &mut parents, &mut scratch);
+                    c.pass(p, &lo, &exact, false, &mut scratch);
                 }
             }
         }
@@ -114,7 +113,7 @@ impl Contacts {
             let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
             for p in row..row + g.w {
                 if g.labels[p] == 0 {
-                    c.pass(p, &up, &exact, true, &mut parents, &mut scratch);
+                    c.pass(p, &up, &exact, true, &mut scratch);
                     done(&c, p);
                 }
             }
@@ -154,9 +153,8 @@ impl Contacts {
         let up = offsets(g, &up);
         let lo = offsets(g, &lo);
         let mut scratch = Vec::with_capacity(64);
-        let mut parents = Vec::with_capacity(16);
         let (mut h, stale) = Heights::scan(g, conn, |exact, p| {
-            c.pass(p, &lo, exact, false, &mut parents, &mut scratch);
+            c.pass(p, &lo, exact, false, &mut scratch);
         });
         for j in 0..g.h {
             let row = (j + crate::grid::PAD) * g.pw + crate::grid::PAD;
@@ -166,7 +164,7 @@ impl Contacts {
                         let v = h.exact(p).value();
                         h.value[p] = v;
                     }
-                    c.pass(p, &up, &h.exact_whole(), true, &mut parents, &mut scratch);
+                    c.pass(p, &up, &h.exact_whole(), true, &mut scratch);
                     done(&c, p);
                 }
             }
@@ -214,7 +212,6 @@ impl Contacts {
         let mut mask = vec![0u8; w];
         let (s2, one) = (crate::arith::SQRT2, 1.0f64);
         let mut scratch = Vec::with_capacity(64);
-        let mut parents = Vec::with_capacity(16);
         // Forward: heights over UPPER links.
         for j in 0..g.h {
             let r = row(j);
@@ -262,7 +259,7 @@ impl Contacts {
             parent_masks(&value, r, w, &lo, &mut mask);
             for i in (0..w).rev() {
                 if free(r + i) {
-                    c.pass_mask(r + i, &lo, mask[i], false, &mut parents, &mut scratch);
+                    c.pass_mask(r + i, &lo, mask[i], false, &mut scratch);
                 }
             }
         }
@@ -282,7 +279,7 @@ impl Contacts {
                 if !free(p) {
                     continue;
                 }
-                c.pass_mask(p, &up, m, true, &mut parents, &mut scratch);
+                c.pass_mask(p, &up, m, true, &mut scratch);
                 let cv = c.ct[p];
                 let q = if cv & FLAG == 0 { cv } else { c.pool[(cv & !FLAG) as usize + 1] } as i64;
                 let d = q - p as i64;
@@ -304,46 +301,11 @@ impl Contacts {
         (Heights::octile(diagonals, value), c)
     }
 
-    /// [`Contacts::pass`] with the parents given as a mask over the links `offs`.
+    /// [`Contacts::pass`] with the parents given as a mask over the links `offs` (set bits,
+    /// lowest first: the links in their order, as in `pass`).
     #[inline(always)]
-    fn pass_mask(
-        &mut self,
-        p: usize,
-        offs: &[isize; 4],
-        mask: u8,
-        keep: bool,
-        parents: &mut Vec<usize>,
-        scratch: &mut Vec<u32>,
-    ) {
-        let at = |o: isize| (p as isize + o) as usize;
-        let mut first = if keep { self.ct[p] } else { EMPTY };
-        let mut simple = first == EMPTY || first & FLAG == 0;
-        if simple {
-            // Only the set bits, lowest first: the links in their order, as in `pass`.
-            let mut m = mask;
-            while m != 0 {
-                let v = self.ct[at(offs[m.trailing_zeros() as usize])];
-                m &= m - 1;
-                if v == EMPTY {
-                    continue;
-                }
-                if v & FLAG != 0 || (first != EMPTY && v != first) {
-                    simple = false;
-                    break;
-                }
-                first = v;
-            }
-        }
-        if simple {
-            self.ct[p] = first;
-            return;
-        }
-        parents.clear();
-        for (k, &o) in offs.iter().enumerate() {
-            if mask >> k & 1 != 0 {
-                parents.push(at(o));
-            }
-        }
+    fn pass_mask(&mut self, p: usize, offs: &[isize; 4], mask: u8, keep: bool, scratch: &mut Vec<u32>) {
+        let parents = Bits(mask).map(move |k| (p as isize + offs[k]) as usize);
         self.union_into(p, parents, keep, scratch);
     }
 
@@ -370,7 +332,7 @@ impl Contacts {
     }
 
     /// One cell of a contact scan: the union over the parents along `ls` (and the cell's
-    /// own set when `keep`), with a fast path for the common single shared contact.
+    /// own set when `keep`).
     #[inline(always)]
     fn pass(
         &mut self,
@@ -378,47 +340,25 @@ impl Contacts {
         ls: &[(isize, crate::arith::Exact, f64)],
         exact: &[crate::arith::Exact],
         keep: bool,
-        parents: &mut Vec<usize>,
         scratch: &mut Vec<u32>,
     ) {
         let dp = exact[p];
-        let mut first = if keep { self.ct[p] } else { EMPTY };
-        let mut simple = first == EMPTY || first & FLAG == 0;
-        if simple {
-            for &(off, t, _) in ls {
-                let q = (p as isize + off) as usize;
-                if dp == exact[q].add(&t) {
-                    let v = self.ct[q];
-                    if v == EMPTY {
-                        continue;
-                    }
-                    if v & FLAG != 0 || (first != EMPTY && v != first) {
-                        simple = false;
-                        break;
-                    }
-                    first = v;
-                }
-            }
-        }
-        if simple {
-            self.ct[p] = first;
-            return;
-        }
-        parents.clear();
-        for &(off, t, _) in ls {
+        let parents = ls.iter().filter_map(move |&(off, t, _)| {
             let q = (p as isize + off) as usize;
-            if dp == exact[q].add(&t) {
-                parents.push(q);
-            }
-        }
+            (dp == exact[q].add(&t)).then_some(q)
+        });
         self.union_into(p, parents, keep, scratch);
     }
 
-    fn union_into(&mut self, p: usize, parents: &[usize], keep: bool, scratch: &mut Vec<u32>) {
+    /// The union of the contacts of `parents` (and of `p`'s own when `keep`) into `p`, with
+    /// a fast path for the common case of one contact shared by all (no set is built).
+    #[inline(always)]
+    fn union_into(&mut self, p: usize, parents: impl Iterator<Item = usize> + Clone, keep: bool, scratch: &mut Vec<u32>) {
+        let own = if keep { Some(p) } else { None };
+        let cells = own.into_iter().chain(parents);
         let mut first = EMPTY;
         let mut multi = false;
-        let own = if keep { Some(p) } else { None };
-        for q in own.into_iter().chain(parents.iter().copied()) {
+        for q in cells.clone() {
             let v = self.ct[q];
             if v == EMPTY {
                 continue;
@@ -434,7 +374,7 @@ impl Contacts {
             return;
         }
         scratch.clear();
-        for q in own.into_iter().chain(parents.iter().copied()) {
+        for q in cells {
             scratch.extend_from_slice(self.get(q));
         }
         scratch.sort_unstable();
@@ -504,6 +444,22 @@ impl Contacts {
         } else {
             self.pool[(v & !FLAG) as usize] as usize
         }
+    }
+}
+
+/// The set bits of a mask, lowest first.
+#[derive(Clone, Copy)]
+struct Bits(u8);
+
+impl Iterator for Bits {
+    type Item = usize;
+    #[inline(always)]
+    fn next(&mut self) -> Option<usize> {
+        (self.0 != 0).then(|| {
+            let k = self.0.trailing_zeros() as usize;
+            self.0 &= self.0 - 1;
+            k
+        })
     }
 }
 

@@ -38,23 +38,19 @@ fn main() {
     lap("prune", &t);
     let (sk_edges, sk_len) = (pg.edges.len(), sk.graph.len());
     drop((sk, pg));
-    let mut pruned = None;
-    for _ in 0..2 {
-        // Twice: the second run reuses the buffers of the first (`utak_skeleton::pool`).
-        drop(pruned.take());
-        let t = std::time::Instant::now();
-        pruned = Some(utak_skeleton::Skeleton::compute_pruned(Grid::from_labels(&labels, w, h).unwrap(), utak_skeleton::Options::default(), 4.0));
-        lap("compute_pruned (whole job, pruned)", &t);
-    }
-    let pruned = pruned.expect("computed");
-    let mut lean = None;
-    for _ in 0..2 {
-        drop(lean.take());
-        let t = std::time::Instant::now();
-        lean = Some(utak_skeleton::Skeleton::compute_without_steps(Grid::from_labels(&labels, w, h).unwrap(), utak_skeleton::Options::default(), 4.0));
-        lap("compute_without_steps (SHAPE's)", &t);
-    }
-    let lean = lean.expect("computed");
+    // Each twice: the second run reuses the buffers of the first (`utak_skeleton::pool`).
+    let twice = |what: &str, f: fn(Grid, utak_skeleton::Options, f64) -> utak_skeleton::Skeleton| {
+        let mut out = None;
+        for _ in 0..2 {
+            drop(out.take());
+            let t = std::time::Instant::now();
+            out = Some(f(Grid::from_labels(&labels, w, h).unwrap(), utak_skeleton::Options::default(), 4.0));
+            lap(what, &t);
+        }
+        out.expect("computed")
+    };
+    let pruned = twice("compute_pruned (whole job, pruned)", utak_skeleton::Skeleton::compute_pruned);
+    let lean = twice("compute_without_steps (SHAPE's)", utak_skeleton::Skeleton::compute_without_steps);
     eprintln!("without steps: graph {} vertices, pathgraph {} edges", lean.graph.len(), lean.pathgraph.edges.len());
     assert_eq!((lean.graph.components(), lean.graph.cycles()), (pruned.graph.components(), pruned.graph.cycles()));
     assert_eq!(pruned.pathgraph.edges, p2.edges);

@@ -10,23 +10,9 @@ use utak_skeleton::skel1::Heights;
 use utak_skeleton::skel3::RidgePoints;
 use utak_skeleton::{skel2, Options, Skeleton};
 
-fn room(n: usize) -> Vec<i32> {
-    let mut img = vec![0i32; n * n];
-    let mut s = 1u64;
-    let mut next = || {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (s >> 33) as usize
-    };
-    for k in 0..12 {
-        let (y, x) = (next() % (n - n / 8), next() % (n - n / 8));
-        for j in y..y + n / 16 {
-            for i in x..x + n / 10 {
-                img[j * n + i] = k + 1;
-            }
-        }
-    }
-    img
-}
+#[path = "../examples/common/mod.rs"]
+mod common;
+use common::room;
 
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("skeleton");

@@ -176,7 +176,9 @@ impl Planner {
                 let t_f = since(t0);
                 other = Some((f, t_f, Cuts::new(&screen), since(t0)));
             });
-            (ThesisSkeleton::new(&screen), since(t0))
+            // The second thread's work ends well before the skeleton's: its core maps the
+            // skeleton's fresh pages meanwhile (`utak_skeleton::prefault`).
+            (utak_skeleton::prefault::prefaulted(|| ThesisSkeleton::new(&screen)), since(t0))
         });
         let (features, t_f, cuts, t_c) = other.expect("the scope waits for its task");
         if std::env::var_os("UTAK_SHAPE_TIMING").is_some() {

@@ -132,15 +132,20 @@ impl Grid {
         let pw = w + 2 * PAD;
         let ph = h + 2 * PAD;
         let mut padded = crate::pool::take_stale(pw * ph);
-        fill_ring(&mut padded, pw, ph, OUTSIDE);
+        // The ring row by row with the image, not in a pass of its own: a fresh array's pages
+        // are then first touched in order (`crate::prefault` maps them ahead from the start).
+        padded[..PAD * pw].fill(OUTSIDE);
         let mut least = 0;
         for j in 0..h {
-            let row = &mut padded[(j + PAD) * pw + PAD..][..w];
-            for (i, x) in row.iter_mut().enumerate() {
+            let row = &mut padded[(j + PAD) * pw..][..pw];
+            row[..PAD].fill(OUTSIDE);
+            row[PAD + w..].fill(OUTSIDE);
+            for (i, x) in row[PAD..PAD + w].iter_mut().enumerate() {
                 *x = f(j * w + i);
                 least = least.min(*x);
             }
         }
+        padded[(ph - PAD) * pw..].fill(OUTSIDE);
         if least < 0 {
             crate::pool::give(padded);
             return Err(format!("labels must be >= 0 (0 = free), found {least}"));

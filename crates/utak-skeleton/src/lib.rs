@@ -26,6 +26,7 @@ pub mod junction;
 pub mod parallel;
 pub mod pathgraph;
 pub mod pool;
+pub mod prefault;
 pub mod prune;
 pub mod ridge;
 pub mod skel1;

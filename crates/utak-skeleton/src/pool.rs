@@ -102,7 +102,7 @@ pub(crate) fn take<T: Pooled>(n: usize, fill: T) -> Vec<T> {
             v.resize(n, fill);
             v
         }
-        None => vec![fill; n],
+        None => crate::prefault::fresh(vec![fill; n]),
     }
 }
 
@@ -120,7 +120,7 @@ pub(crate) fn take_stale<T: Pooled + Default>(n: usize) -> Vec<T> {
             }
             v
         }
-        None => vec![T::default(); n],
+        None => crate::prefault::fresh(vec![T::default(); n]),
     }
 }
 

@@ -5,6 +5,7 @@ mod csquares;
 mod figures;
 mod heights;
 mod parallel;
+mod prefault;
 mod steps;
 mod symmetry;
 mod topology;

@@ -1,0 +1,138 @@
+//! Fresh pages faulted in on a spare core.
+//!
+//! A skeleton computed in a fresh process (or past what [`crate::pool`] holds) allocates its
+//! big arrays afresh, and every 4 KiB page of them is a page fault when first written: on a
+//! 4096² image about 130 000 faults, a sixth of the job, all on the computing thread. Inside
+//! [`prefaulted`], every fresh buffer of at least [`MIN_BYTES`] taken from the pool is handed
+//! at once to a helper thread that asks the kernel to map all its pages
+//! (`madvise(MADV_POPULATE_WRITE)`, Linux 5.14 and later), so that the computing thread mostly
+//! finds them mapped. The kernel zero-fills a page it maps, as the first write would have,
+//! and leaves pages already mapped alone, so the helper changes no memory the program can
+//! see: the result is the same with or without it. Elsewhere than on Linux, or where the
+//! call is refused, nothing happens.
+//!
+//! It pays only when a core is idle while the skeleton runs (SHAPE's planner, whose second
+//! thread finishes its distance transform early); on a busy machine the helper competes
+//! with the work. It is off unless asked for.
+//!
+//! ```
+//! use utak_skeleton::{prefault, Skeleton, Options};
+//! let sk = prefault::prefaulted(|| Skeleton::compute_labels(&vec![0; 1500 * 1500], 1500, 1500, Options::default()));
+//! assert_eq!(sk.unwrap().holes(), 0);
+//! ```
+use std::cell::RefCell;
+use std::thread::JoinHandle;
+
+/// Buffers smaller than this are left to fault on their own (a helper thread costs tens of
+/// microseconds; 4 MiB is a thousand faults).
+pub const MIN_BYTES: usize = 4 << 20;
+
+thread_local! {
+    /// The helpers started inside [`prefaulted`] on this thread (`None` outside it).
+    static HELPERS: RefCell<Option<Vec<JoinHandle<()>>>> = const { RefCell::new(None) };
+}
+
+/// Joins the helpers when [`prefaulted`] returns or unwinds, so that none outlives the scope.
+/// A buffer freed inside the scope while its helper still runs is no harm either: the kernel
+/// then refuses the unmapped range, or maps pages of whatever was mapped there since, which
+/// changes no contents.
+struct Scope {
+    outer: bool,
+}
+
+impl Drop for Scope {
+    fn drop(&mut self) {
+        if self.outer {
+            let helpers = HELPERS.with(|h| h.borrow_mut().take()).unwrap_or_default();
+            for h in helpers {
+                // A helper only calls `madvise`; a panic there is not the caller's to see.
+                let _ = h.join();
+            }
+        }
+    }
+}
+
+/// Run `f` with the fresh buffers it takes from this thread's pool faulted in by helper
+/// threads (see the module's documentation). Nested calls join the outer one.
+///
+/// ```
+/// let n = utak_skeleton::prefault::prefaulted(|| 6 * 7);
+/// assert_eq!(n, 42);
+/// ```
+pub fn prefaulted<R>(f: impl FnOnce() -> R) -> R {
+    let outer = HELPERS.with(|h| {
+        let mut h = h.borrow_mut();
+        let outer = h.is_none();
+        if outer {
+            *h = Some(Vec::new());
+        }
+        outer
+    });
+    let _scope = Scope { outer };
+    f()
+}
+
+/// A freshly allocated buffer (its pages not yet written): inside [`prefaulted`], have a
+/// helper map its pages.
+pub(crate) fn fresh<T>(v: Vec<T>) -> Vec<T> {
+    let bytes = v.capacity() * std::mem::size_of::<T>();
+    if bytes >= MIN_BYTES {
+        HELPERS.with(|h| {
+            if let Some(helpers) = h.borrow_mut().as_mut() {
+                if let Some(job) = populate(v.as_ptr() as usize, bytes) {
+                    helpers.push(job);
+                }
+            }
+        });
+    }
+    v
+}
+
+/// Start a helper mapping the whole pages of `[start, start + bytes)`.
+#[cfg(target_os = "linux")]
+fn populate(start: usize, bytes: usize) -> Option<JoinHandle<()>> {
+    const PAGE: usize = 4096;
+    let (a, b) = (start.div_ceil(PAGE) * PAGE, (start + bytes) / PAGE * PAGE);
+    if b <= a {
+        return None;
+    }
+    std::thread::Builder::new()
+        .name("utak-prefault".into())
+        .spawn(move || {
+            // SAFETY: `madvise` reads no memory of ours and writes none that the program can
+            // observe: it maps zero-filled pages where none are mapped yet (what the first
+            // write would do) and leaves mapped ones as they are. Should the buffer be
+            // freed meanwhile, the range is unmapped (refused) or mapped anew, and the same
+            // holds. An error (an old kernel, memory short) only means the pages fault later.
+            unsafe {
+                libc::madvise(a as *mut libc::c_void, b - a, libc::MADV_POPULATE_WRITE);
+            }
+        })
+        .ok()
+}
+
+#[cfg(not(target_os = "linux"))]
+fn populate(_start: usize, _bytes: usize) -> Option<JoinHandle<()>> {
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn helpers_start_only_inside_the_scope_and_are_joined() {
+        let count = || HELPERS.with(|h| h.borrow().as_ref().map(|v| v.len()));
+        drop(fresh(vec![0u8; MIN_BYTES]));
+        assert_eq!(count(), None);
+        prefaulted(|| {
+            let v = fresh(vec![0u8; MIN_BYTES]);
+            let small = fresh(vec![0u8; MIN_BYTES - 1]);
+            assert_eq!(count(), Some(if cfg!(target_os = "linux") { 1 } else { 0 }));
+            prefaulted(|| drop(fresh(vec![0u32; MIN_BYTES / 4])));
+            assert_eq!(count(), Some(if cfg!(target_os = "linux") { 2 } else { 0 }));
+            assert!(v.iter().chain(&small).all(|&b| b == 0));
+        });
+        assert_eq!(count(), None);
+    }
+}

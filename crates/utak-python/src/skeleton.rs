@@ -197,7 +197,12 @@ impl PySkeleton {
         Bound<'py, PyArray1<i32>>,
         Bound<'py, PyArray1<bool>>,
     ) {
-        let pg = &self.inner.pathgraph;
+        // Built on first use, without the GIL.
+        let inner = self.inner.clone();
+        py.detach(move || {
+            inner.pathgraph();
+        });
+        let pg = self.inner.pathgraph();
         let e = pg.edges.len();
         let i64s = |v: &[u32]| v.iter().map(|&x| x as i64).collect::<Vec<i64>>();
         let mut inter = vec![false; e];
@@ -229,8 +234,7 @@ impl PySkeleton {
         let sk = py.detach(move || {
             let (graph, pathgraph) = utak_skeleton::prune::prune(&base, bay);
             let mut sk = (*base).clone();
-            sk.graph = graph;
-            sk.pathgraph = pathgraph;
+            sk.set_graphs(graph, pathgraph);
             sk
         });
         Ok(PySkeleton { inner: Arc::new(sk) })

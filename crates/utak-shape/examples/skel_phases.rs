@@ -51,9 +51,9 @@ fn main() {
     };
     let pruned = twice("compute_pruned (whole job, pruned)", utak_skeleton::Skeleton::compute_pruned);
     let lean = twice("compute_without_steps (SHAPE's)", utak_skeleton::Skeleton::compute_without_steps);
-    eprintln!("without steps: graph {} vertices, pathgraph {} edges", lean.graph.len(), lean.pathgraph.edges.len());
+    eprintln!("without steps: graph {} vertices, pathgraph {} edges", lean.graph.len(), lean.pathgraph().edges.len());
     assert_eq!((lean.graph.components(), lean.graph.cycles()), (pruned.graph.components(), pruned.graph.cycles()));
-    assert_eq!(pruned.pathgraph.edges, p2.edges);
+    assert_eq!(pruned.pathgraph().edges, p2.edges);
     assert_eq!(pruned.graph.pos, g2.pos);
     eprintln!("graph {} -> {} vertices, pathgraph {} -> {} edges ({})", sk_len, g2.len(), sk_edges, p2.edges.len(), p2.vertices.len());
 }

@@ -17,7 +17,7 @@ fn main() {
         // From the labels each time, as a caller does (the padded grid is part of the job).
         let grid = Grid::from_labels(&img, n, n).unwrap();
         let sk = Skeleton::compute(grid, Options::default());
-        edges += sk.pathgraph.edges.len();
+        edges += sk.pathgraph().edges.len();
         drop(sk);
         best = best.min(t.elapsed().as_secs_f64());
     }

@@ -127,8 +127,8 @@ pub struct Skeleton {
     pub half_w: usize,
     /// The skeletal graph.
     pub graph: SkeletalGraph,
-    /// The pathgraph.
-    pub pathgraph: PathGraph,
+    /// The pathgraph, built on first use ([`Skeleton::pathgraph`]).
+    pathgraph: std::sync::OnceLock<PathGraph>,
 }
 
 impl Drop for Skeleton {
@@ -172,7 +172,7 @@ impl Skeleton {
     /// let full = Skeleton::compute_labels(&img, 21, 11, Options::default()).unwrap();
     /// let pruned = Skeleton::compute_pruned(Grid::from_labels(&img, 21, 11).unwrap(), Options::default(), 2.0);
     /// let (_, pg) = prune(&full, 2.0);
-    /// assert_eq!(pruned.pathgraph.edges, pg.edges);
+    /// assert_eq!(pruned.pathgraph().edges, pg.edges);
     /// ```
     ///
     /// # Panics
@@ -278,8 +278,35 @@ impl Skeleton {
                 graph = g;
             }
         }
-        let pathgraph = PathGraph::build(&graph, half_w, &grid, &contacts);
-        Skeleton { grid, options: o, heights, contacts, ridge, points, half_w, graph, pathgraph }
+        Skeleton { grid, options: o, heights, contacts, ridge, points, half_w, graph, pathgraph: Default::default() }
+    }
+
+    /// The pathgraph (V.3): junctions and ends as vertices, chains as edges with their
+    /// lengths and the objects on either side. Built from the skeletal graph on first use
+    /// (a few percent of the job), so a caller that needs only the graph does not pay for it.
+    ///
+    /// ```
+    /// use utak_skeleton::{Skeleton, Options};
+    /// let sk = Skeleton::compute_labels(&[0; 40], 20, 2, Options::default()).unwrap();
+    /// assert!(!sk.pathgraph().edges.is_empty());
+    /// ```
+    pub fn pathgraph(&self) -> &PathGraph {
+        self.pathgraph.get_or_init(|| PathGraph::build(&self.graph, self.half_w, &self.grid, &self.contacts))
+    }
+
+    /// Replace the skeletal graph and its pathgraph together (say by the pruned ones of
+    /// [`prune::prune`]).
+    ///
+    /// ```
+    /// use utak_skeleton::{prune, Skeleton, Options};
+    /// let mut sk = Skeleton::compute_labels(&[0; 40], 20, 2, Options::default()).unwrap();
+    /// let (g, pg) = prune::prune(&sk, 4.0);
+    /// sk.set_graphs(g, pg);
+    /// assert!(sk.pathgraph().edges.len() >= 1);
+    /// ```
+    pub fn set_graphs(&mut self, graph: SkeletalGraph, pathgraph: PathGraph) {
+        self.graph = graph;
+        self.pathgraph = pathgraph.into();
     }
 
     /// Height of image cell `(i, j)` (0 on obstacle cells).

@@ -17,7 +17,7 @@ use crate::grid::Grid;
 /// let mut img = vec![0; 49];
 /// img[24] = 1; // one obstacle cell in the middle of a 7x7 room
 /// let sk = Skeleton::compute_labels(&img, 7, 7, Options::default()).unwrap();
-/// let pg = &sk.pathgraph;
+/// let pg = &sk.pathgraph();
 /// assert_eq!(pg.edges.len() + 1 - pg.vertices.len(), 1); // one independent cycle
 /// ```
 #[derive(Clone, Debug, Default)]
@@ -178,7 +178,7 @@ impl PathGraph {
     /// img[3 * 11 + 3] = 1;
     /// img[3 * 11 + 7] = 2;
     /// let sk = Skeleton::compute_labels(&img, 11, 7, Options::default()).unwrap();
-    /// assert!(!sk.pathgraph.inter_object_edges().is_empty());
+    /// assert!(!sk.pathgraph().inter_object_edges().is_empty());
     /// ```
     pub fn inter_object_edges(&self) -> Vec<u32> {
         (0..self.edges.len())

@@ -27,13 +27,13 @@ use crate::Skeleton;
 /// img[10] = 0;
 /// let sk = Skeleton::compute_labels(&img, 21, 11, Options::default()).unwrap();
 /// let (g, pg) = prune(&sk, 2.0);
-/// assert!(pg.edges.len() < sk.pathgraph.edges.len());
+/// assert!(pg.edges.len() < sk.pathgraph().edges.len());
 /// assert_eq!(g.cycles(), sk.graph.cycles());
 /// ```
 pub fn prune(sk: &Skeleton, bay: f64) -> (SkeletalGraph, PathGraph) {
     let parts = Parts { half_w: sk.half_w, grid: &sk.grid, contacts: &sk.contacts };
-    match prune_rounds(&sk.graph, &sk.pathgraph, &parts, bay) {
-        None => (sk.graph.clone(), sk.pathgraph.clone()),
+    match prune_rounds(&sk.graph, sk.pathgraph(), &parts, bay) {
+        None => (sk.graph.clone(), sk.pathgraph().clone()),
         Some(g) => {
             let pg = PathGraph::build(&g, sk.half_w, &sk.grid, &sk.contacts);
             (g, pg)

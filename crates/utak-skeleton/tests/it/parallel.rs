@@ -18,7 +18,7 @@ fn parallel_equals_serial() {
             assert_eq!(a.ridge_point_positions(), b.ridge_point_positions());
             assert_eq!(a.graph.points, b.graph.points);
             assert_eq!(a.graph.edges, b.graph.edges);
-            assert_eq!(a.pathgraph.chain, b.pathgraph.chain);
+            assert_eq!(a.pathgraph().chain, b.pathgraph().chain);
         }
     }
 }

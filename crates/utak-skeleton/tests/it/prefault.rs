@@ -33,6 +33,6 @@ fn a_prefaulted_skeleton_is_the_same() {
     assert_eq!(a.ridge, b.ridge);
     assert_eq!(a.graph.points, b.graph.points);
     assert_eq!(a.graph.edges, b.graph.edges);
-    assert_eq!(a.pathgraph.chain, b.pathgraph.chain);
+    assert_eq!(a.pathgraph().chain, b.pathgraph().chain);
     assert!(a.graph.len() > 1000, "a skeleton worth comparing: {} vertices", a.graph.len());
 }

@@ -34,7 +34,7 @@ fn without_steps_drops_exactly_the_step_points_and_keeps_the_topology() {
                     let par = Skeleton::compute_without_steps(grid(&im), Options { parallel: true, ..o }, bay);
                     assert_eq!(par.graph.pos, lean.graph.pos, "seed {seed} {conn:?} bay {bay}");
                     assert_eq!(par.graph.edges, lean.graph.edges, "seed {seed} {conn:?} bay {bay}");
-                    assert_eq!(par.pathgraph.chain, lean.pathgraph.chain, "seed {seed} {conn:?} bay {bay}");
+                    assert_eq!(par.pathgraph().chain, lean.pathgraph().chain, "seed {seed} {conn:?} bay {bay}");
                 }
             }
             // At bay 0 no ridge point is a step point (its contacts are at least two cells).
@@ -55,8 +55,8 @@ fn a_rotated_room_without_steps_has_no_step_branches() {
     let full = Skeleton::compute(grid(&im), Options::default());
     let pruned = Skeleton::compute_pruned(grid(&im), Options::default(), 4.0);
     let lean = Skeleton::compute_without_steps(grid(&im), Options::default(), 4.0);
-    assert!(ends(&lean.pathgraph) <= ends(&pruned.pathgraph), "{} ends, pruned {}", ends(&lean.pathgraph), ends(&pruned.pathgraph));
-    assert!(ends(&lean.pathgraph) >= 4, "the four corners keep their branches");
+    assert!(ends(&lean.pathgraph()) <= ends(&pruned.pathgraph()), "{} ends, pruned {}", ends(&lean.pathgraph()), ends(&pruned.pathgraph()));
+    assert!(ends(&lean.pathgraph()) >= 4, "the four corners keep their branches");
     assert!(lean.graph.len() <= pruned.graph.len());
     assert_eq!(lean.graph.cycles(), 0);
     assert_eq!(lean.graph.components(), 1);

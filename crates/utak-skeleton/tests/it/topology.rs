@@ -21,7 +21,7 @@ fn components_and_cycles_match_the_free_region() {
             let holes = sk.holes();
             assert_eq!(sk.graph.components(), sk.free_components(), "seed {seed} {conn:?} {alg:?}");
             assert_eq!(sk.graph.cycles(), holes, "seed {seed} {conn:?} {alg:?}");
-            let pg = &sk.pathgraph;
+            let pg = &sk.pathgraph();
             assert_eq!(pg.edges.len() + sk.free_components(), pg.vertices.len() + holes, "pathgraph, seed {seed}");
             let total: f64 = pg.length.iter().sum();
             let fine: f64 = sk.graph.length.iter().sum();
@@ -53,7 +53,7 @@ fn pruning_keeps_topology_and_only_removes_branches() {
             let (g, pg) = utak_skeleton::prune::prune(&sk, bay);
             assert_eq!(g.components(), sk.graph.components(), "seed {seed}");
             assert_eq!(g.cycles(), sk.graph.cycles(), "seed {seed}");
-            assert!(pg.edges.len() <= sk.pathgraph.edges.len());
+            assert!(pg.edges.len() <= sk.pathgraph().edges.len());
             // Every kept vertex was a vertex of the unpruned graph, at the same place.
             for p in &g.pos {
                 assert!(sk.graph.pos.contains(p));
@@ -63,9 +63,9 @@ fn pruning_keeps_topology_and_only_removes_branches() {
             let inside = Skeleton::compute_pruned(grid, Options::default(), bay);
             assert_eq!(inside.graph.pos, g.pos, "seed {seed} bay {bay}");
             assert_eq!(inside.graph.edges, g.edges, "seed {seed} bay {bay}");
-            assert_eq!(inside.pathgraph.edges, pg.edges, "seed {seed} bay {bay}");
-            assert_eq!(inside.pathgraph.chain, pg.chain, "seed {seed} bay {bay}");
-            assert_eq!((&inside.pathgraph.left, &inside.pathgraph.right), (&pg.left, &pg.right), "seed {seed} bay {bay}");
+            assert_eq!(inside.pathgraph().edges, pg.edges, "seed {seed} bay {bay}");
+            assert_eq!(inside.pathgraph().chain, pg.chain, "seed {seed} bay {bay}");
+            assert_eq!((&inside.pathgraph().left, &inside.pathgraph().right), (&pg.left, &pg.right), "seed {seed} bay {bay}");
         }
     }
 }
@@ -76,7 +76,7 @@ fn pruning_keeps_topology_and_only_removes_branches() {
 fn pruning_removes_digitisation_steps_of_a_rotated_room() {
     let im = rotated_room();
     let sk = Skeleton::compute_labels(&im.labels, im.w, im.h, Options::default()).unwrap();
-    let before = ends(&sk.pathgraph);
+    let before = ends(&sk.pathgraph());
     let (_, pg) = utak_skeleton::prune::prune(&sk, 4.0);
     let after = ends(&pg);
     assert!(before > 8, "the staircase should grow branches ({before})");

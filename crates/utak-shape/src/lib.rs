@@ -24,6 +24,7 @@
 #![warn(missing_docs)]
 
 pub mod astar;
+pub mod cellindex;
 pub mod cartesian;
 pub mod describe;
 pub mod distance;

@@ -209,10 +209,13 @@ impl Planner {
             }
         };
         let mut on = skel.skeletal_mask();
-        for (o, &c) in on.iter_mut().zip(screen.label_sets().0) {
-            *o &= c == 0;
-        }
-        fill_pinholes(&screen, &mut on);
+        // Only free cells are searched (the thesis's skeleton has no others).
+        let mut cells = crate::pathgraph::cells_on(&on);
+        cells.retain(|&c| {
+            on[c] = screen.is_free(c);
+            on[c]
+        });
+        fill_pinholes(&screen, &mut on, &cells);
         lap("mask");
         bridge(&screen, &mut on);
         lap("bridge");
@@ -634,11 +637,12 @@ fn neighbours(scr: &Screen, c: usize, mut f: impl FnMut(usize)) {
 
 /// Add to the mask each free cell whose four side neighbours are all in it: the cells of a
 /// crest that bends round a free cell within about a cell close such a loop round nothing
-/// (the free region has no hole there). Looked for next to the mask's cells only.
-fn fill_pinholes(scr: &Screen, on: &mut [bool]) {
+/// (the free region has no hole there). Looked for next to the mask's cells only, `cells`
+/// (ascending).
+fn fill_pinholes(scr: &Screen, on: &mut [bool], cells: &[usize]) {
     let (w, h) = (scr.width(), scr.height());
     let mut holes = Vec::new();
-    for m in crate::pathgraph::cells_on(on) {
+    for &m in cells {
         // A pinhole has a mask cell to its west: look east of each mask cell.
         let (i, j) = (m % w + 1, m / w);
         if i + 1 >= w || j == 0 || j + 1 >= h {
@@ -691,6 +695,9 @@ fn fill_false_holes(scr: &Screen, on: &mut [bool]) {
 /// corner, or a piece of ridge past a gap). The largest piece of each free region finds no
 /// larger one and stays as it is; the search then covers that region once.
 fn bridge(scr: &Screen, on: &mut [bool]) {
+    if one_piece(scr, &crate::cellindex::CellIndex::new(on)) {
+        return;
+    }
     // Maps over the mask's cells and the cells searched, not arrays over the screen: on a
     // 4096² screen three such arrays were 200 MB of fresh pages per call.
     let mut comp: HashMap<usize, u32> = HashMap::default();
@@ -758,6 +765,39 @@ fn bridge(scr: &Screen, on: &mut [bool]) {
     }
 }
 
+/// Whether the indexed cells are one piece by the search's steps (a screen's skeleton
+/// nearly always is: then [`bridge`] has nothing to do, and finds that without maps).
+fn one_piece(scr: &Screen, ix: &crate::cellindex::CellIndex) -> bool {
+    let cells = ix.cells();
+    if cells.is_empty() {
+        return true;
+    }
+    let mut seen = vec![false; cells.len()];
+    let mut stack = vec![0u32];
+    seen[0] = true;
+    let mut reached = 1;
+    let (w, h) = (scr.width() as i64, scr.height() as i64);
+    while let Some(k) = stack.pop() {
+        let c = cells[k as usize] as i64;
+        let (i, j) = (c % w, c / w);
+        for (di, dj) in STEPS {
+            let (x, y) = (i + di, j + dj);
+            if x < 0 || y < 0 || x >= w || y >= h {
+                continue;
+            }
+            // The mask first (a bit), the screen only for a diagonal's sides: the mask's cells
+            // are free (the planner's are).
+            let Some(n) = ix.index((y * w + x) as usize) else { continue };
+            if !seen[n as usize] && (di == 0 || dj == 0 || scr.free_at(x, j) || scr.free_at(i, y)) {
+                seen[n as usize] = true;
+                reached += 1;
+                stack.push(n);
+            }
+        }
+    }
+    reached == cells.len()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -805,7 +845,7 @@ mod tests {
         ring(&scr, &mut on, (6, 8, 5, 7)); // round the free cell (7, 6)
         ring(&scr, &mut on, (1, 4, 2, 5)); // round the block: two obstacle cells wide, kept
         let before = on.clone();
-        fill_pinholes(&scr, &mut on);
+        fill_pinholes(&scr, &mut on, &crate::pathgraph::cells_on(&before));
         let filled: Vec<usize> = (0..on.len()).filter(|&c| on[c] != before[c]).collect();
         assert_eq!(filled, vec![scr.index(7, 6)]);
     }

@@ -9,7 +9,9 @@
 //! this small graph, keeping up to `cap` labels of distinct words per vertex
 //! ([`crate::pathfind`] explains why that finds the `k` best classes).
 
+use crate::cellindex::{CellIndex, CellMap};
 use crate::homotopy::{Cuts, Words};
+use std::sync::Arc;
 use crate::screen::Screen;
 use std::cmp::Reverse;
 use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
@@ -79,7 +81,7 @@ pub struct PathGraph {
     /// Chains at each vertex: `(chain, true)` when the vertex is its `a` end.
     pub at: Vec<Vec<(u32, bool)>>,
     /// Where each skeletal cell lies: a vertex, or `(chain, index in its cells)`.
-    pub place: HashMap<u32, Place>,
+    pub place: CellMap<Place>,
     /// Chains with a dead end (a vertex of degree 1): never on a route between other
     /// places, so the search walks them only when a route's end lies on one.
     pub spur: Vec<bool>,
@@ -122,20 +124,21 @@ pub enum Place {
     Chain(u32, u32),
 }
 
-fn step_ok(scr: &Screen, i: i64, j: i64, di: i64, dj: i64) -> bool {
-    scr.free_at(i + di, j + dj) && (di == 0 || dj == 0 || scr.free_at(i + di, j) || scr.free_at(i, j + dj))
-}
-
+/// The mask cells one search step from mask cell `c` (a diagonal step needs a free cell
+/// beside it). The mask's cells are free, so only the sides of a diagonal are looked up on
+/// the screen.
 fn neighbours(scr: &Screen, on: &[bool], c: usize, out: &mut Vec<usize>) {
     out.clear();
-    let w = scr.width();
-    let (i, j) = ((c % w) as i64, (c / w) as i64);
+    let (w, h) = (scr.width() as i64, scr.height() as i64);
+    let (i, j) = (c as i64 % w, c as i64 / w);
     for (di, dj) in STEPS {
-        if step_ok(scr, i, j, di, dj) {
-            let m = scr.index((i + di) as usize, (j + dj) as usize);
-            if on[m] {
-                out.push(m);
-            }
+        let (x, y) = (i + di, j + dj);
+        if x < 0 || y < 0 || x >= w || y >= h {
+            continue;
+        }
+        let m = (y * w + x) as usize;
+        if on[m] && (di == 0 || dj == 0 || scr.free_at(x, j) || scr.free_at(i, y)) {
+            out.push(m);
         }
     }
 }
@@ -177,44 +180,47 @@ pub fn cells_on(on: &[bool]) -> Vec<usize> {
 ///
 /// Border cells are peeled from the north, south, east and west in turn (a cell goes when
 /// its neighbour on that side is not skeletal, it is a simple point by Yokoi's
-/// 8-connectivity number, and it is not a line end), so a band thins to its middle.
+/// 8-connectivity number, and it is not a line end), so a band thins to its middle. Cells
+/// of the mask that are not free are dropped first (a skeleton's cells are free).
 pub fn thin(scr: &Screen, on: &mut [bool]) {
-    let w = scr.width();
+    let (w, h) = (scr.width(), scr.height());
     let mut cells = cells_on(on);
-    // Neighbours counter-clockwise from east: x1 = E, x2 = NE, x3 = N, ...
+    cells.retain(|&c| {
+        on[c] = scr.is_free(c);
+        on[c]
+    });
+    // Neighbours counter-clockwise from east: bit 0 = E, 1 = NE, 2 = N, ... (`j + 1` is N).
     let ring = [(1i64, 0i64), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1)];
+    let (wi, one) = (w as isize, 1isize);
+    let offsets = [one, wi + 1, wi, wi - 1, -1, -wi - 1, -wi, -wi + 1];
+    let ring_of = |on: &[bool], c: usize| -> u8 {
+        let (i, j) = (c % w, c / w);
+        let mut m = 0u8;
+        if i > 0 && j > 0 && i + 1 < w && j + 1 < h {
+            for (k, &d) in offsets.iter().enumerate() {
+                m |= (on[(c as isize + d) as usize] as u8) << k;
+            }
+        } else {
+            for (k, &(di, dj)) in ring.iter().enumerate() {
+                let (x, y) = (i as i64 + di, j as i64 + dj);
+                let inside = x >= 0 && y >= 0 && (x as usize) < w && (y as usize) < h;
+                m |= ((inside && on[y as usize * w + x as usize]) as u8) << k;
+            }
+        }
+        m
+    };
+    let table = &REMOVABLE;
     loop {
         let mut removed = false;
         for side in [2usize, 6, 0, 4] {
-            let mut gone = Vec::new();
-            for &c in &cells {
-                if !on[c] {
-                    continue;
-                }
-                let (i, j) = ((c % w) as i64, (c / w) as i64);
-                let mut x = [false; 8];
-                for (k, &(di, dj)) in ring.iter().enumerate() {
-                    x[k] = scr.free_at(i + di, j + dj) && on[scr.index((i + di) as usize, (j + dj) as usize)];
-                }
-                if x[side] || x.iter().filter(|&&v| v).count() <= 1 {
-                    continue;
-                }
-                let nb = |k: usize| !x[k % 8];
-                let n8: i32 = [0usize, 2, 4, 6].iter().map(|&k| nb(k) as i32 - (nb(k) && nb(k + 1) && nb(k + 2)) as i32).sum();
-                if n8 == 1 {
-                    gone.push(c);
-                }
-            }
+            let removable = |on: &[bool], c: usize| {
+                let m = ring_of(on, c);
+                m & (1 << side) == 0 && table[m as usize]
+            };
+            let gone: Vec<usize> = cells.iter().copied().filter(|&c| on[c] && removable(on, c)).collect();
             // Remove one by one, re-checking, so that two cells of a two-wide band do not both go.
             for c in gone {
-                let (i, j) = ((c % w) as i64, (c / w) as i64);
-                let mut x = [false; 8];
-                for (k, &(di, dj)) in ring.iter().enumerate() {
-                    x[k] = scr.free_at(i + di, j + dj) && on[scr.index((i + di) as usize, (j + dj) as usize)];
-                }
-                let nb = |k: usize| !x[k % 8];
-                let n8: i32 = [0usize, 2, 4, 6].iter().map(|&k| nb(k) as i32 - (nb(k) && nb(k + 1) && nb(k + 2)) as i32).sum();
-                if !x[side] && x.iter().filter(|&&v| v).count() > 1 && n8 == 1 {
+                if removable(on, c) {
                     on[c] = false;
                     removed = true;
                 }
@@ -227,13 +233,37 @@ pub fn thin(scr: &Screen, on: &mut [bool]) {
     }
 }
 
+/// For each ring of eight neighbours (bit `k` = neighbour `k` counter-clockwise from east):
+/// whether the centre is a simple point (Yokoi's 8-connectivity number is 1) and not a line
+/// end (more than one neighbour).
+static REMOVABLE: [bool; 256] = {
+    const fn off(m: usize, k: usize) -> bool {
+        (m >> (k % 8)) & 1 == 0
+    }
+    let mut t = [false; 256];
+    let mut m = 0;
+    while m < 256 {
+        let mut n8 = 0i32;
+        let mut k = 0;
+        while k < 8 {
+            n8 += off(m, k) as i32 - (off(m, k) && off(m, k + 1) && off(m, k + 2)) as i32;
+            k += 2;
+        }
+        t[m] = n8 == 1 && (m as u32).count_ones() > 1;
+        m += 1;
+    }
+    t
+};
+
 impl PathGraph {
-    /// Build from a one-cell-wide skeletal mask. `clear(cell)` is a cell's clearance.
+    /// Build from a one-cell-wide skeletal mask (of free cells, as [`thin`] leaves it).
+    /// `clear(cell)` is a cell's clearance.
     pub fn build(scr: &Screen, cuts: &Cuts, on: &[bool], clear: &dyn Fn(usize) -> f64) -> PathGraph {
         let mut pg = PathGraph::default();
         let mut nb = Vec::new();
-        let mut vid: HashMap<usize, u32> = HashMap::default();
         let on_cells = cells_on(on);
+        let index = Arc::new(CellIndex::from_cells(on.len(), on_cells.iter().map(|&c| c as u32).collect()));
+        let mut vid: CellMap<u32> = CellMap::new(index.clone());
         for &c in &on_cells {
             neighbours(scr, on, c, &mut nb);
             if nb.len() != 2 {
@@ -242,7 +272,7 @@ impl PathGraph {
             }
         }
         pg.at = vec![Vec::new(); pg.vertex.len()];
-        let mut visited: HashSet<usize> = HashSet::default();
+        let mut visited: CellMap<()> = CellMap::new(index.clone());
         let letter = |a: usize, b: usize| {
             let w = scr.width();
             cuts.crossing((a % w, a / w), (b % w, b / w))
@@ -263,7 +293,7 @@ impl PathGraph {
         let mut cursor = 0;
         loop {
             if k == starts.len() {
-                while cursor < on_cells.len() && (vid.contains_key(&on_cells[cursor]) || visited.contains(&on_cells[cursor])) {
+                while cursor < on_cells.len() && (vid.contains(on_cells[cursor]) || visited.contains(on_cells[cursor])) {
                     cursor += 1;
                 }
                 let orphan = on_cells.get(cursor).copied();
@@ -282,7 +312,7 @@ impl PathGraph {
             neighbours(scr, on, v, &mut nb);
             let first: Vec<usize> = nb.clone();
             for n in first {
-                if let Some(&u) = vid.get(&n) {
+                if let Some(&u) = vid.get(n) {
                     // Two adjacent vertices: a chain of no cells, registered once. A diagonal
                     // pair with a skeletal cell beside both is already joined through it: the
                     // diagonal would close a triangle round no hole (an L of three cells at a
@@ -299,14 +329,14 @@ impl PathGraph {
                         continue;
                     }
                     if (v as u32) < n as u32 {
-                        let (a, b) = (vid[&v], u);
+                        let (a, b) = (vid[v], u);
                         let mut word = Vec::new();
                         push_word(&mut word, letter(v, n));
                         pg.add(Chain { a, b, cells: vec![], len: crossing_len(scr, v, n), clear: clear(v).min(clear(n)), word });
                     }
                     continue;
                 }
-                if visited.contains(&n) {
+                if visited.contains(n) {
                     continue;
                 }
                 let (mut prev, mut cur) = (v, n);
@@ -316,15 +346,15 @@ impl PathGraph {
                 let mut word = Vec::new();
                 push_word(&mut word, letter(v, n));
                 let end = loop {
-                    visited.insert(cur);
+                    visited.insert(cur, ());
                     cells.push(cur as u32);
                     cl = cl.min(clear(cur));
                     neighbours(scr, on, cur, &mut nb);
-                    let next = nb.iter().copied().find(|&m| m != prev && (vid.contains_key(&m) || !visited.contains(&m)));
+                    let next = nb.iter().copied().find(|&m| m != prev && (vid.contains(m) || !visited.contains(m)));
                     let Some(next) = next else { break None };
                     len += crossing_len(scr, cur, next);
                     push_word(&mut word, letter(cur, next));
-                    if vid.contains_key(&next) {
+                    if vid.contains(next) {
                         cl = cl.min(clear(next));
                         break Some(next);
                     }
@@ -332,7 +362,7 @@ impl PathGraph {
                 };
                 match end {
                     Some(e) => {
-                        let (a, b) = (vid[&v], vid[&e]);
+                        let (a, b) = (vid[v], vid[e]);
                         pg.add(Chain { a, b, cells, len, clear: cl, word });
                     }
                     None => {
@@ -344,19 +374,20 @@ impl PathGraph {
                         pg.vertex.push(last as u32);
                         pg.at.push(Vec::new());
                         let w2 = word.clone();
-                        pg.add(Chain { a: vid[&v], b: u, cells, len, clear: cl, word: w2 });
+                        pg.add(Chain { a: vid[v], b: u, cells, len, clear: cl, word: w2 });
                     }
                 }
             }
         }
         pg.contract();
+        pg.place = CellMap::new(index);
         for (v, &c) in pg.vertex.iter().enumerate() {
-            pg.place.insert(c, Place::Vertex(v as u32));
+            pg.place.insert(c as usize, Place::Vertex(v as u32));
         }
         pg.spur = pg.chains.iter().map(|ch| ch.a != ch.b && (pg.at[ch.a as usize].len() == 1 || pg.at[ch.b as usize].len() == 1)).collect();
         for (k, ch) in pg.chains.iter().enumerate() {
             for (m, &c) in ch.cells.iter().enumerate() {
-                pg.place.entry(c).or_insert(Place::Chain(k as u32, m as u32));
+                pg.place.insert_new(c as usize, Place::Chain(k as u32, m as u32));
             }
         }
         pg
@@ -376,6 +407,8 @@ impl PathGraph {
         };
         let mut dead_chain = vec![false; self.chains.len()];
         let mut dead_vertex = vec![false; self.vertex.len()];
+        // By index: the body rewrites other vertices' entries of `self.at` and the chains.
+        #[allow(clippy::needless_range_loop)]
         for v in 0..self.vertex.len() {
             if self.at[v].len() != 2 {
                 continue;
@@ -486,7 +519,7 @@ impl PathGraph {
         // The virtual vertices placed on chains: (vertex, chain, place on it, outward).
         let mut on_chains: Vec<(u32, u32, usize, bool)> = Vec::new();
         let mut attach = |cell: usize, me: u32, outward: bool, virt: &mut Vec<Virt>| -> Option<u32> {
-            match self.place.get(&(cell as u32))? {
+            match self.place.get(cell)? {
                 Place::Vertex(v) => Some(*v),
                 Place::Chain(c, m) => {
                     let ch = &self.chains[*c as usize];

@@ -124,7 +124,7 @@ impl ThesisSkeleton {
 
     /// The pathgraph (pruned unless the bay size is `None`).
     pub fn pathgraph(&self) -> &PathGraph {
-        &self.skeleton.pathgraph()
+        self.skeleton.pathgraph()
     }
 
     /// The skeletal mask, row-major.

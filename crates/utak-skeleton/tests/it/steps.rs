@@ -55,8 +55,8 @@ fn a_rotated_room_without_steps_has_no_step_branches() {
     let full = Skeleton::compute(grid(&im), Options::default());
     let pruned = Skeleton::compute_pruned(grid(&im), Options::default(), 4.0);
     let lean = Skeleton::compute_without_steps(grid(&im), Options::default(), 4.0);
-    assert!(ends(&lean.pathgraph()) <= ends(&pruned.pathgraph()), "{} ends, pruned {}", ends(&lean.pathgraph()), ends(&pruned.pathgraph()));
-    assert!(ends(&lean.pathgraph()) >= 4, "the four corners keep their branches");
+    assert!(ends(lean.pathgraph()) <= ends(pruned.pathgraph()), "{} ends, pruned {}", ends(lean.pathgraph()), ends(pruned.pathgraph()));
+    assert!(ends(lean.pathgraph()) >= 4, "the four corners keep their branches");
     assert!(lean.graph.len() <= pruned.graph.len());
     assert_eq!(lean.graph.cycles(), 0);
     assert_eq!(lean.graph.components(), 1);

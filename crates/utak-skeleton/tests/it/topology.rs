@@ -76,7 +76,7 @@ fn pruning_keeps_topology_and_only_removes_branches() {
 fn pruning_removes_digitisation_steps_of_a_rotated_room() {
     let im = rotated_room();
     let sk = Skeleton::compute_labels(&im.labels, im.w, im.h, Options::default()).unwrap();
-    let before = ends(&sk.pathgraph());
+    let before = ends(sk.pathgraph());
     let (_, pg) = utak_skeleton::prune::prune(&sk, 4.0);
     let after = ends(&pg);
     assert!(before > 8, "the staircase should grow branches ({before})");

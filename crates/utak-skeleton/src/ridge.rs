@@ -283,8 +283,14 @@ impl CoarseRows {
         crate::pool::give(bucket);
         let mut queue: Vec<u32> = Vec::new();
         for b in 0..nb {
-            for &p in &order[start[b] as usize..start[b + 1] as usize] {
-                coarse_visit(&mut st, p as usize, pw, table, &mut queue);
+            for k in start[b] as usize..start[b + 1] as usize {
+                // The cells of a bucket are spread over the image: fetch the rows round a
+                // cell some visits ahead, so that its neighbours are in cache when visited
+                // (on images past the caches the visits were mostly waiting on memory).
+                if let Some(&q) = order.get(k + AHEAD) {
+                    prefetch_rows(&st, q as usize, pw);
+                }
+                coarse_visit(&mut st, order[k] as usize, pw, table, &mut queue);
             }
             let mut head = 0;
             while head < queue.len() {
@@ -298,6 +304,25 @@ impl CoarseRows {
         crate::pool::give(order);
         st
     }
+}
+
+/// How many visits ahead [`CoarseRows::finish`] and [`HalfGrid::thin`] fetch a cell's rows.
+const AHEAD: usize = 16;
+
+/// Hint the cache to fetch the three rows (of width `pw`) of cell `p`'s neighbourhood.
+#[inline(always)]
+fn prefetch_rows(st: &[u8], p: usize, pw: usize) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+        for y in [p - pw, p, p + pw] {
+            // A prefetch only hints the cache: it never faults and changes no memory (and `y`
+            // lies within `st`: `p` has rows above and below).
+            unsafe { _mm_prefetch::<_MM_HINT_T0>(st.as_ptr().wrapping_add(y) as *const i8) };
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (st, p, pw);
 }
 
 /// One step of [`coarse`]: remove cell `p` if it is simple, and queue its neighbours that
@@ -460,8 +485,12 @@ impl HalfGrid {
         drop(points);
         let mut queue: Vec<u32> = Vec::new();
         for b in 0..start.len() - 1 {
-            for &x in &order[start[b] as usize..start[b + 1] as usize] {
-                self.visit(x as usize, table, false, &mut queue);
+            for k in start[b] as usize..start[b + 1] as usize {
+                // As in the coarse pass: a bucket's points are spread over the half-grid.
+                if let Some(&y) = order.get(k + AHEAD) {
+                    prefetch_rows(&self.state, y as usize, self.w);
+                }
+                self.visit(order[k] as usize, table, false, &mut queue);
             }
             self.drain(table, false, &mut queue);
         }

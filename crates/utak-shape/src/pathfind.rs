@@ -839,6 +839,42 @@ mod tests {
     }
 
     #[test]
+    fn bridge_joins_pieces_and_one_piece_sees_it() {
+        let scr = room();
+        let mut on = vec![false; scr.width() * scr.height()];
+        for i in 6..10 {
+            on[scr.index(i, 1)] = true; // a piece south of the block's column
+            on[scr.index(i, 7)] = true; // and one north
+        }
+        let before = on.clone();
+        assert!(!one_piece(&scr, &crate::cellindex::CellIndex::new(&on)));
+        bridge(&scr, &mut on);
+        assert!(one_piece(&scr, &crate::cellindex::CellIndex::new(&on)));
+        assert!((0..on.len()).all(|c| !before[c] || on[c]), "bridging only adds cells");
+        assert!((0..on.len()).all(|c| !on[c] || scr.is_free(c)), "over free cells");
+        let mut again = on.clone();
+        bridge(&scr, &mut again);
+        assert_eq!(again, on, "one piece: nothing to do");
+    }
+
+    #[test]
+    fn a_diagonal_between_two_obstacle_cells_is_no_step() {
+        // Cells (3, 5) and (4, 6): diagonal neighbours whose two side cells, (4, 5) and
+        // (3, 6), are obstacles. The search may not squeeze through, so they are two pieces.
+        let a = vec![P2::new(4.0, 5.0), P2::new(5.0, 5.0), P2::new(5.0, 6.0), P2::new(4.0, 6.0)];
+        let b = vec![P2::new(3.0, 6.0), P2::new(4.0, 6.0), P2::new(4.0, 7.0), P2::new(3.0, 7.0)];
+        let scr = Screen::from_polygons(&[("a".into(), a), ("b".into(), b)], Window::bounds(0.0, 0.0, 12.0, 9.0, 1.0)).unwrap();
+        let mut on = vec![false; scr.width() * scr.height()];
+        on[scr.index(3, 5)] = true;
+        on[scr.index(4, 6)] = true;
+        assert!(!scr.is_free(scr.index(4, 5)) && !scr.is_free(scr.index(3, 6)));
+        assert!(!one_piece(&scr, &crate::cellindex::CellIndex::new(&on)));
+        on[scr.index(4, 6)] = false;
+        on[scr.index(4, 4)] = true; // (3, 5)-(4, 4): side cell (3, 4) is free
+        assert!(one_piece(&scr, &crate::cellindex::CellIndex::new(&on)));
+    }
+
+    #[test]
     fn pinholes_are_filled() {
         let scr = room();
         let mut on = vec![false; scr.width() * scr.height()];

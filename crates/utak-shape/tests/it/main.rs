@@ -8,3 +8,4 @@ mod pathfind;
 mod rope;
 mod screen;
 mod skeletal;
+mod thin;

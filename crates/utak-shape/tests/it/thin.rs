@@ -1,0 +1,82 @@
+//! Thinning the planner's cell mask keeps its topology and leaves nothing removable.
+use crate::common::*;
+use proptest::prelude::*;
+use utak_shape::pathgraph::thin;
+use utak_shape::screen::Screen;
+
+/// Components of the cells `inside(c)` (`eight`: 8-connected, else 4-connected), with the
+/// cells off the screen as one more cell of the set when `outside_in`.
+fn components(scr: &Screen, inside: &dyn Fn(usize) -> bool, eight: bool, outside_in: bool) -> usize {
+    let (w, h) = (scr.width() as i64, scr.height() as i64);
+    let mut seen = vec![false; (w * h) as usize];
+    let mut n = 0;
+    let mut touched_outside = false;
+    for s in 0..(w * h) as usize {
+        if seen[s] || !inside(s) {
+            continue;
+        }
+        let mut stack = vec![s];
+        seen[s] = true;
+        let mut reaches_out = false;
+        while let Some(c) = stack.pop() {
+            let (i, j) = (c as i64 % w, c as i64 / w);
+            for (di, dj) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
+                if !eight && di != 0 && dj != 0 {
+                    continue;
+                }
+                let (x, y) = (i + di, j + dj);
+                if x < 0 || y < 0 || x >= w || y >= h {
+                    reaches_out = true;
+                    continue;
+                }
+                let m = (y * w + x) as usize;
+                if !seen[m] && inside(m) {
+                    seen[m] = true;
+                    stack.push(m);
+                }
+            }
+        }
+        if outside_in && reaches_out {
+            // Joined to the outside: the components touching it count once, with it.
+            if touched_outside {
+                continue;
+            }
+            touched_outside = true;
+        }
+        n += 1;
+    }
+    n + (outside_in && !touched_outside) as usize
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(120))]
+    #[test]
+    fn thinning_keeps_topology_and_is_a_fixed_point(seed in 0u64..1_000_000, blobs in 1usize..6) {
+        let size = 24.0;
+        let scr = screen(&clutter(seed, 3, size), size, 1.0);
+        let n = scr.width() * scr.height();
+        // A mask of fat blobs (discs of free cells), so that there is something to thin.
+        let mut rng = Rng(seed ^ 0x9e37_79b9);
+        let mut on = vec![false; n];
+        for _ in 0..blobs {
+            let (ci, cj, r) = (rng.range(0.0, size), rng.range(0.0, size), rng.range(1.0, 5.0));
+            for c in 0..n {
+                let (i, j) = ((c % scr.width()) as f64 + 0.5, (c / scr.width()) as f64 + 0.5);
+                if (i - ci).hypot(j - cj) <= r && scr.is_free(c) {
+                    on[c] = true;
+                }
+            }
+        }
+        let before = on.clone();
+        thin(&scr, &mut on);
+        prop_assert!((0..n).all(|c| !on[c] || before[c]), "thinning only removes cells");
+        // Simple points only: the mask's 8-components and its complement's 4-components
+        // (off the screen counts as complement) are as many as before.
+        let (b, a) = (|c: usize| before[c], |c: usize| on[c]);
+        prop_assert_eq!(components(&scr, &a, true, false), components(&scr, &b, true, false));
+        prop_assert_eq!(components(&scr, &|c| !a(c), false, true), components(&scr, &|c| !b(c), false, true));
+        let mut again = on.clone();
+        thin(&scr, &mut again);
+        prop_assert_eq!(&again, &on, "a thinned mask thins no further");
+    }
+}

@@ -112,6 +112,7 @@ impl PyRetinalImpression {
         format!("RetinalImpression(centre={:?}, fovea={fovea:?}, ...)", self.centre)
     }
 
+    #[allow(clippy::type_complexity)]
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (Vec<u8>, (i64, i64)))> {
         let me = slf.get();
         Ok((slf.get_type().into_any(), (me.inner.levels.to_vec(), me.centre)))

@@ -350,6 +350,7 @@ impl PyTabletop {
     }
 
     /// The movable state `(position, heading, holding index, [(theta, dx, dy), ...])`.
+    #[allow(clippy::type_complexity)]
     fn poses(&self) -> ((f64, f64), f64, Option<usize>, Vec<(f64, f64, f64)>) {
         let (p, h, k, poses) = self.inner.poses();
         ((p.x, p.y), h, k, poses.into_iter().map(|(t, o)| (t, o.x, o.y)).collect())

@@ -36,7 +36,7 @@ fn bench(c: &mut Criterion) {
             held.hold(Grasp::Any).unwrap();
             held.pushto(6.0, 0.0).unwrap();
             alternate(c, &format!("{m}/pushto 2 ({scene})"), &held, 2.0, |t, d| t.pushto(d, 1.2).unwrap());
-            alternate(c, &format!("{m}/turn 30 deg ({scene})"), &held, 0.5236, |t, a| t.turn(a).unwrap());
+            alternate(c, &format!("{m}/turn 30 deg ({scene})"), &held, 30f64.to_radians(), |t, a| t.turn(a).unwrap());
         }
     }
 }

@@ -60,11 +60,9 @@ proptest! {
         let mut on = vec![false; n];
         for _ in 0..blobs {
             let (ci, cj, r) = (rng.range(0.0, size), rng.range(0.0, size), rng.range(1.0, 5.0));
-            for c in 0..n {
+            for (c, o) in on.iter_mut().enumerate() {
                 let (i, j) = ((c % scr.width()) as f64 + 0.5, (c / scr.width()) as f64 + 0.5);
-                if (i - ci).hypot(j - cj) <= r && scr.is_free(c) {
-                    on[c] = true;
-                }
+                *o |= (i - ci).hypot(j - cj) <= r && scr.is_free(c);
             }
         }
         let before = on.clone();

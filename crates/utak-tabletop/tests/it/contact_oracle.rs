@@ -367,10 +367,10 @@ impl Occ {
         Occ { w: w as i64, h: h as i64, tab: Vec::new(), sparse: Some(map) }
     }
     pub(crate) fn code(&self, i: i64, j: i64) -> usize {
-        if i <= 0 || j <= 0 || i >= self.w - 1 || j >= self.h - 1 {
-            if self.sparse.is_some() || i < 0 || j < 0 || i >= self.w || j >= self.h {
-                return 1;
-            }
+        if (i <= 0 || j <= 0 || i >= self.w - 1 || j >= self.h - 1)
+            && (self.sparse.is_some() || i < 0 || j < 0 || i >= self.w || j >= self.h)
+        {
+            return 1;
         }
         match &self.sparse {
             Some(m) => m.get(&(i, j)).copied().unwrap_or(0),

@@ -22,6 +22,7 @@ pub mod csquare;
 pub mod euclid;
 pub mod graph;
 pub mod grid;
+pub mod hint;
 pub mod junction;
 pub mod parallel;
 pub mod pathgraph;

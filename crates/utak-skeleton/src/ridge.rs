@@ -312,17 +312,9 @@ const AHEAD: usize = 16;
 /// Hint the cache to fetch the three rows (of width `pw`) of cell `p`'s neighbourhood.
 #[inline(always)]
 fn prefetch_rows(st: &[u8], p: usize, pw: usize) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
-        for y in [p - pw, p, p + pw] {
-            // A prefetch only hints the cache: it never faults and changes no memory (and `y`
-            // lies within `st`: `p` has rows above and below).
-            unsafe { _mm_prefetch::<_MM_HINT_T0>(st.as_ptr().wrapping_add(y) as *const i8) };
-        }
+    for y in [p.wrapping_sub(pw), p, p + pw] {
+        crate::hint::prefetch(st, y);
     }
-    #[cfg(not(target_arch = "x86_64"))]
-    let _ = (st, p, pw);
 }
 
 /// One step of [`coarse`]: remove cell `p` if it is simple, and queue its neighbours that

@@ -843,8 +843,8 @@ mod tests {
         let scr = room();
         let mut on = vec![false; scr.width() * scr.height()];
         for i in 6..10 {
-            on[scr.index(i, 1)] = true; // a piece south of the block's column
-            on[scr.index(i, 7)] = true; // and one north
+            on[scr.index(i, 1)] = true; // one piece along row 1
+            on[scr.index(i, 7)] = true; // and another along row 7
         }
         let before = on.clone();
         assert!(!one_piece(&scr, &crate::cellindex::CellIndex::new(&on)));

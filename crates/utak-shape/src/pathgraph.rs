@@ -11,11 +11,11 @@
 
 use crate::cellindex::{CellIndex, CellMap};
 use crate::homotopy::{Cuts, Words};
-use std::sync::Arc;
 use crate::screen::Screen;
-use std::cmp::Reverse;
 use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
+use std::cmp::Reverse;
 use std::collections::BinaryHeap;
+use std::sync::Arc;
 
 pub(crate) const STEPS: [(i64, i64); 8] = [(0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -1), (-1, 0), (-1, 1)];
 

@@ -79,6 +79,13 @@ pub(crate) fn fresh<T>(v: Vec<T>) -> Vec<T> {
     if bytes >= MIN_BYTES {
         HELPERS.with(|h| {
             if let Some(helpers) = h.borrow_mut().as_mut() {
+                // Join the helpers already done, so that a long scope (many skeletons with
+                // the pool off) does not pile up finished threads.
+                let (done, running): (Vec<_>, Vec<_>) = helpers.drain(..).partition(|j| j.is_finished());
+                *helpers = running;
+                for j in done {
+                    let _ = j.join();
+                }
                 if let Some(job) = populate(v.as_ptr() as usize, bytes) {
                     helpers.push(job);
                 }
@@ -125,13 +132,27 @@ mod tests {
         let count = || HELPERS.with(|h| h.borrow().as_ref().map(|v| v.len()));
         drop(fresh(vec![0u8; MIN_BYTES]));
         assert_eq!(count(), None);
+        let linux = cfg!(target_os = "linux");
         prefaulted(|| {
             let v = fresh(vec![0u8; MIN_BYTES]);
             let small = fresh(vec![0u8; MIN_BYTES - 1]);
-            assert_eq!(count(), Some(if cfg!(target_os = "linux") { 1 } else { 0 }));
+            assert_eq!(count(), Some(linux as usize), "one helper, for the large buffer");
             prefaulted(|| drop(fresh(vec![0u32; MIN_BYTES / 4])));
-            assert_eq!(count(), Some(if cfg!(target_os = "linux") { 2 } else { 0 }));
+            // The inner scope joins the outer one; finished helpers are joined as new ones
+            // start, so at most the two are left.
+            assert!(count().is_some_and(|n| n <= 2 * linux as usize));
             assert!(v.iter().chain(&small).all(|&b| b == 0));
+            // Helpers that are done are joined when the next one starts.
+            for _ in 0..3 {
+                drop(fresh(vec![0u8; MIN_BYTES]));
+            }
+            let all_done = || HELPERS.with(|h| h.borrow().as_ref().is_some_and(|v| v.iter().all(|j| j.is_finished())));
+            let t = std::time::Instant::now();
+            while !all_done() && t.elapsed() < std::time::Duration::from_secs(30) {
+                std::thread::sleep(std::time::Duration::from_millis(1));
+            }
+            drop(fresh(vec![0u8; MIN_BYTES]));
+            assert_eq!(count(), Some(linux as usize), "only the new helper is left");
         });
         assert_eq!(count(), None);
     }

@@ -14,6 +14,13 @@ use utak_skeleton::{skel2, Options, Skeleton};
 mod common;
 use common::room;
 
+/// The whole job, pathgraph included (it is built on first use), as the figures in
+/// BENCHMARKS.md always measured it.
+fn whole(sk: Skeleton) -> Skeleton {
+    sk.pathgraph();
+    sk
+}
+
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("skeleton");
     g.sample_size(10);
@@ -22,7 +29,7 @@ fn bench(c: &mut Criterion) {
         g.throughput(Throughput::Elements((n * n) as u64));
         let grid = Grid::from_labels(&img, n, n).unwrap();
         g.bench_with_input(BenchmarkId::new("full skel3", n), &n, |b, _| {
-            b.iter(|| Skeleton::compute(grid.clone(), Options::default()))
+            b.iter(|| whole(Skeleton::compute(grid.clone(), Options::default())))
         });
         // What the whole job runs: heights, contacts and SKEL-3's ridge points in three
         // fused scans (the stages below are the separate, general ones).
@@ -62,10 +69,10 @@ fn bench(c: &mut Criterion) {
         g.throughput(Throughput::Elements((n * n) as u64));
         let grid = Grid::from_labels(&img, n, n).unwrap();
         g.bench_with_input(BenchmarkId::new("compute_pruned", n), &n, |b, _| {
-            b.iter(|| Skeleton::compute_pruned(grid.clone(), Options::default(), 4.0))
+            b.iter(|| whole(Skeleton::compute_pruned(grid.clone(), Options::default(), 4.0)))
         });
         g.bench_with_input(BenchmarkId::new("compute_without_steps", n), &n, |b, _| {
-            b.iter(|| Skeleton::compute_without_steps(grid.clone(), Options::default(), 4.0))
+            b.iter(|| whole(Skeleton::compute_without_steps(grid.clone(), Options::default(), 4.0)))
         });
     }
     g.finish();

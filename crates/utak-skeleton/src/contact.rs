@@ -10,6 +10,7 @@
 //! Storage is compact: one `u32` per cell holds the contact itself when there is one (the
 //! common case), or an offset into a shared pool when there are several.
 use crate::grid::{Connectivity, Grid};
+use crate::rowchain::{chain, fmin};
 use crate::skel1::{links, offsets, Heights};
 
 /// What the last contact scan does with each free cell as soon as its contacts are final
@@ -186,6 +187,12 @@ impl Contacts {
     /// and the final float. Pinned to the exact scans on thousands of images (tests); the
     /// contact pool's layout differs from theirs, its sets do not.
     pub(crate) fn scans8(g: &Grid, done: &mut impl CellDone) -> (Heights, Contacts) {
+        crate::hint::wide(|| Contacts::scans8_body(g, done))
+    }
+
+    /// [`Contacts::scans8`]'s work, inlined into the caller's instruction set.
+    #[inline(always)]
+    fn scans8_body(g: &Grid, done: &mut impl CellDone) -> (Heights, Contacts) {
         let n = g.labels.len();
         let (w, pwu) = (g.w, g.pw);
         let pw = pwu as isize;
@@ -222,12 +229,8 @@ impl Contacts {
                     let x = fmin(fmin(a[i] + s2, a[i + 1] + one), a[i + 2] + s2);
                     cand[i] = if g.labels[r + i] == 0 { x } else { 0.0 };
                 }
-                let mut west = above[r - 1];
-                for i in 0..w {
-                    let x = if g.labels[r + i] == 0 { fmin(cand[i], west + one) } else { 0.0 };
-                    here[i] = x;
-                    west = x;
-                }
+                // An obstacle's candidate is 0, below any height: it stays 0.
+                chain::<false>(&cand, above[r - 1], &mut here[..w]);
             }
             for i in 0..w {
                 if free(r + i) {
@@ -250,12 +253,8 @@ impl Contacts {
                     cand[i] = if g.labels[r + i] == 0 { x } else { 0.0 };
                 }
             }
-            let mut east = value[r + w];
-            for i in (0..w).rev() {
-                let x = if g.labels[r + i] == 0 { fmin(cand[i], east + one) } else { 0.0 };
-                value[r + i] = x;
-                east = x;
-            }
+            let east = value[r + w];
+            chain::<true>(&cand, east, &mut value[r..r + w]);
             parent_masks(&value, r, w, &lo, &mut mask);
             for i in (0..w).rev() {
                 if free(r + i) {
@@ -493,17 +492,6 @@ const LINK8: [f64; 4] = [1.0, crate::arith::SQRT2, 1.0, crate::arith::SQRT2];
 /// Floats of 8-connected heights within this of each other are equal heights (see
 /// [`Contacts::scans8`]): 2e-6 is 4 times the float error and under a third of the gap.
 const PARENT_TOL: f64 = 2e-6;
-
-/// The lesser of two heights (never NaN): one `minsd`, where `f64::min`'s NaN handling
-/// costs three instructions on the scans' dependency chain.
-#[inline(always)]
-fn fmin(a: f64, b: f64) -> f64 {
-    if a < b {
-        a
-    } else {
-        b
-    }
-}
 
 /// The masks of the parents of the free cells of the row starting at `r` (`w` cells) along
 /// the links `offs` (UPPER or LOWER, in that order), from the floats: bit `k` is set when

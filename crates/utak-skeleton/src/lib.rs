@@ -30,6 +30,7 @@ pub mod pool;
 pub mod prefault;
 pub mod prune;
 pub mod ridge;
+mod rowchain;
 pub mod skel1;
 pub mod skel2;
 pub mod skel3;

@@ -5,7 +5,9 @@ and 4096^2 cells. For each screen: the planner is built once (the thesis's SKEL-
 without step points, pruned at bay 4; the exact distance transform for clearances, holes,
 pathgraph), then the same 100 random queries are answered by skeletal path-finding (k=1 and
 k=3, exact tightening) and by grid A* (8-connected, octile heuristic), and each length is
-divided by the exact shortest path (visibility graph). Run:
+divided by the exact shortest path (visibility graph). Routes describe themselves on first
+use (figure V.12's objects on either side): the "described" row asks for every route's
+description too. Run:
 
     .venv/bin/python benchmarks/bench_shape.py [--queries 100] [--only 1024]
 
@@ -48,7 +50,7 @@ def run(resolution: float, skeleton: str, n: int, polys: dict) -> dict:
     t = time.perf_counter()
     scr.holes  # builds the planner: distance transform, skeleton, cuts, pathgraph
     build = time.perf_counter() - t
-    res: dict = {"cells": scr.size[0], "skeleton": skeleton, "build": build, "sk1": [], "sk3": [], "thesis": [], "astar": [], "exact": []}
+    res: dict = {"cells": scr.size[0], "skeleton": skeleton, "build": build, "sk1": [], "sk3": [], "sk3d": [], "thesis": [], "astar": [], "exact": []}
     for s, g in qs:
         e = exact_path(scr, s, g)
         assert e is not None
@@ -61,7 +63,12 @@ def run(resolution: float, skeleton: str, n: int, polys: dict) -> dict:
         a = astar(scr, s, g)
         ta = time.perf_counter()
         rt = find_path(scr, s, g, k=1, tighten="thesis")
-        res["thesis"].append((time.perf_counter() - ta, rt[0].length))
+        td = time.perf_counter()
+        rd = find_path(scr, s, g, k=3)
+        described = [r.steps for r in rd]
+        res["sk3d"].append((time.perf_counter() - td, rd[0].length))
+        assert all(described)
+        res["thesis"].append((td - ta, rt[0].length))
         res["sk1"].append((t1 - t, r1[0].length))
         res["sk3"].append((t3 - t1, r3[0].length))
         # A*'s cell path from centre to centre, plus the start and goal offsets.
@@ -74,7 +81,7 @@ def summary(res: dict) -> list[str]:
     rows = []
     n = len(ex)
     a_t = np.array([t for t, _ in res["astar"]])
-    for key, label in (("sk1", "skeleton k=1"), ("sk3", "skeleton k=3"), ("thesis", "skeleton k=1, thesis's rope")):
+    for key, label in (("sk1", "skeleton k=1"), ("sk3", "skeleton k=3"), ("sk3d", "skeleton k=3, described"), ("thesis", "skeleton k=1, thesis's rope")):
         t = np.array([q for q, _ in res[key]])
         ratio = np.array([l for _, l in res[key]]) / ex
         one = (res["build"] + t[0]) / a_t[0]

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pickle
+
 import numpy as np
 import pytest
 import shapely
@@ -100,6 +102,18 @@ def test_figure_v12_description_names_the_objects_on_each_side() -> None:
     assert r.description.startswith("(move ((keep-right-of ob1) & (keep-left-of ob2))")
     total = sum(m[3] for m in moves)
     assert abs(total - r.length) < 1e-6
+
+
+def test_a_route_describes_itself_on_first_use_and_pickles_with_its_description() -> None:
+    polys = {"ob1": [(4, 2), (6, 2), (6, 8), (4, 8)]}
+    scr = Screen.from_polygons(polys, (0, 0, 10, 10))
+    a, b = find_path(scr, (1.5, 5), (8.5, 5), k=2)
+    assert "description" not in vars(a)  # not made until asked for
+    assert a.description.startswith("(move") and a.steps[0][0] == "move"
+    assert a.description != b.description  # one goes round ob1's top, one its bottom
+    again = pickle.loads(pickle.dumps(b))
+    assert (again.description, again.steps) == (b.description, b.steps)
+    assert np.array_equal(again.points, b.points) and again.length == b.length
 
 
 def test_bad_input_is_refused_naming_the_fault() -> None:

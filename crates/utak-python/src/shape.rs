@@ -5,6 +5,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use std::sync::{Arc, OnceLock};
 use utak_shape::astar::{self, Heuristic};
+use utak_shape::describe::Step;
 use utak_shape::pathfind::{Planner, Query, Route, Tighten};
 use utak_shape::screen::{Screen, Window};
 use utak_shape::{findspace, shortest, visibility, voronoi, P2};
@@ -52,10 +53,24 @@ impl PyScreen {
     }
 }
 
-/// One route.
+/// One route. Its description is made on first use (a third of a query's time, which a
+/// caller that only follows the path need not pay), by the screen's planner, kept alive here.
 #[pyclass(name = "ShapeRoute", module = "utak._core", frozen)]
 pub struct PyRoute {
     inner: Route,
+    screen: Py<PyScreen>,
+    steps: OnceLock<Vec<Step>>,
+}
+
+impl PyRoute {
+    fn steps(&self, py: Python<'_>) -> PyResult<&[Step]> {
+        if let Some(s) = self.steps.get() {
+            return Ok(s);
+        }
+        let p = self.screen.get().planner(py)?;
+        let steps = py.detach(|| p.describe(&self.inner));
+        Ok(self.steps.get_or_init(|| steps))
+    }
 }
 
 #[pymethods]
@@ -103,15 +118,13 @@ impl PyRoute {
     }
     /// Description (figure V.12).
     #[getter]
-    fn description(&self) -> String {
-        self.inner.description()
+    fn description(&self, py: Python<'_>) -> PyResult<String> {
+        Ok(utak_shape::describe::text(self.steps(py)?))
     }
     /// Steps as tuples: ("move", left, right, distance) or ("turn", degrees).
-    #[getter]
-    fn steps<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyAny>>> {
-        use utak_shape::describe::Step;
-        self.inner
-            .steps
+    #[getter(steps)]
+    fn steps_py<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyAny>>> {
+        self.steps(py)?
             .iter()
             .map(|s| match s {
                 Step::Move { left, right, distance } => ("move", left.clone(), right.clone(), *distance).into_pyobject(py).map(|t| t.into_any()),
@@ -225,17 +238,18 @@ impl PyScreen {
     /// Skeletal path-finding (V.3).
     #[pyo3(signature = (start, goal, k=1, radius=0.0, tighten="exact", candidates=0))]
     #[allow(clippy::too_many_arguments)]
-    fn find_path(&self, py: Python<'_>, start: (f64, f64), goal: (f64, f64), k: usize, radius: f64, tighten: &str, candidates: usize) -> PyResult<Vec<PyRoute>> {
+    fn find_path(slf: &Bound<'_, Self>, start: (f64, f64), goal: (f64, f64), k: usize, radius: f64, tighten: &str, candidates: usize) -> PyResult<Vec<PyRoute>> {
+        let py = slf.py();
         let t = match tighten {
             "exact" => Tighten::Exact,
             "thesis" => Tighten::Thesis,
             "none" => Tighten::None,
             other => return Err(PyValueError::new_err(format!("tighten={other:?}: choose \"exact\", \"thesis\" or \"none\""))),
         };
-        let p = self.planner(py)?;
-        let q = Query::new(P2::new(start.0, start.1), P2::new(goal.0, goal.1)).k(k).radius(radius).tighten(t).candidates(candidates);
+        let p = slf.get().planner(py)?;
+        let q = Query::new(P2::new(start.0, start.1), P2::new(goal.0, goal.1)).k(k).radius(radius).tighten(t).candidates(candidates).describe(false);
         let routes = py.detach(|| p.find(&q)).map_err(err)?;
-        Ok(routes.into_iter().map(|inner| PyRoute { inner }).collect())
+        Ok(routes.into_iter().map(|inner| PyRoute { inner, screen: slf.clone().unbind(), steps: OnceLock::new() }).collect())
     }
     /// Grid A* on the 8-connected network (V.1): (cells (n, 2) or None, length in world
     /// units, nodes expanded, expansion order (e, 2)).

@@ -66,12 +66,17 @@ pub struct Query {
     /// The skeleton's ranking of classes is not the tightened one, so looking a little
     /// further finds the true shortest path more often.
     pub candidates: usize,
+    /// Whether to describe each route found ([`Route::steps`], figure V.12); `true` by
+    /// default. The description looks up the objects on both sides of every cell of the
+    /// route, about a third of a query's time: a caller that shows only some descriptions, or
+    /// none, asks for none here and calls [`Planner::describe`] for those it shows.
+    pub describe: bool,
 }
 
 impl Query {
     /// One route for a point, tightened exactly.
     pub fn new(start: P2, goal: P2) -> Query {
-        Query { start, goal, k: 1, radius: 0.0, tighten: Tighten::Exact, candidates: 0 }
+        Query { start, goal, k: 1, radius: 0.0, tighten: Tighten::Exact, candidates: 0, describe: true }
     }
     /// Ask for `k` routes.
     pub fn k(mut self, k: usize) -> Query {
@@ -91,6 +96,12 @@ impl Query {
     /// Choose the tightening.
     pub fn tighten(mut self, t: Tighten) -> Query {
         self.tighten = t;
+        self
+    }
+    /// Describe the routes found, or leave their [`Route::steps`] empty (see
+    /// [`Query::describe`]).
+    pub fn describe(mut self, yes: bool) -> Query {
+        self.describe = yes;
         self
     }
 }
@@ -115,7 +126,8 @@ pub struct Route {
     pub width: f64,
     /// The homotopy word (signed hole numbers, reduced).
     pub word: Vec<i32>,
-    /// The description in the world's terms.
+    /// The description in the world's terms; empty when the query asked for none
+    /// ([`Query::describe`], [`Planner::describe`]).
     pub steps: Vec<Step>,
 }
 
@@ -358,7 +370,7 @@ impl Planner {
         routes.sort_by(|a, b| a.length.total_cmp(&b.length));
         routes.truncate(q.k);
         for r in &mut routes {
-            self.finish(r);
+            self.finish(r, q.describe);
         }
         Ok(routes)
     }
@@ -552,14 +564,35 @@ impl Planner {
         })
     }
 
-    /// Measure and describe a route that is kept: its clearance and its steps.
-    fn finish(&self, r: &mut Route) {
+    /// Measure a route that is kept (its clearance) and describe it when asked.
+    fn finish(&self, r: &mut Route, describe: bool) {
         let scr = &self.screen;
         r.clearance = r.points.windows(2).map(|s| scr.cartesian.segment_distance(s[0], s[1])).fold(f64::INFINITY, f64::min);
+        if describe {
+            r.steps = self.describe(r);
+        }
+    }
+
+    /// The description of a route this planner found (figure V.12): the objects on its left
+    /// and right along the way, and its turns. What [`Planner::find`] puts in
+    /// [`Route::steps`] unless the query said [`Query::describe`]`(false)`.
+    ///
+    /// ```
+    /// use utak_shape::{pathfind::{Planner, Query}, screen::{Screen, Window}, P2};
+    /// let wall = vec![P2::new(4.0, 2.0), P2::new(6.0, 2.0), P2::new(6.0, 8.0), P2::new(4.0, 8.0)];
+    /// let scr = Screen::from_polygons(&[("ob1".into(), wall)], Window::bounds(0.0, 0.0, 10.0, 10.0, 1.0)).unwrap();
+    /// let p = Planner::new(scr).unwrap();
+    /// let q = Query::new(P2::new(1.5, 5.0), P2::new(8.5, 5.0));
+    /// let quick = p.find(&q.clone().describe(false)).unwrap();
+    /// assert!(quick[0].steps.is_empty());
+    /// assert_eq!(p.describe(&quick[0]), p.find(&q).unwrap()[0].steps);
+    /// ```
+    pub fn describe(&self, r: &Route) -> Vec<Step> {
+        let scr = &self.screen;
         let xy: Vec<(i64, i64)> = r.cells.iter().map(|&(i, j)| (i as i64, j as i64)).collect();
         let sides = self.sides(&xy);
         let centres: Vec<P2> = xy.iter().map(|&(i, j)| scr.centre(i, j)).collect();
-        r.steps = describe::describe(&sides, &centres, &r.points, 3, 1.0);
+        describe::describe(&sides, &centres, &r.points, 3, 1.0)
     }
 
     /// The nearest object on the left and on the right of each cell of a chain.
@@ -574,21 +607,21 @@ impl Planner {
             contacts.clear();
             let idx = scr.index(xy[m].0 as usize, xy[m].1 as usize);
             self.skel.contacts(idx, &mut contacts);
-            // Nearest (squared distance, object) seen on each side; a contact seen twice
-            // changes nothing.
-            let mut left: Option<(i64, u32)> = None;
-            let mut right: Option<(i64, u32)> = None;
-            for &(ci, cj) in &contacts {
-                let v = (ci - xy[m].0, cj - xy[m].1);
+            // The nearest contact seen on each side (the first of equals; one seen twice
+            // changes nothing), then its object: one lookup a side, not one a contact.
+            let mut left: Option<(i64, (i64, i64))> = None;
+            let mut right: Option<(i64, (i64, i64))> = None;
+            for &c in &contacts {
+                let v = (c.0 - xy[m].0, c.1 - xy[m].1);
                 let side = d.0 * v.1 as f64 - d.1 * v.0 as f64;
                 let dist = v.0 * v.0 + v.1 * v.1;
-                let id = scr.labels_at(ci, cj).first().copied().unwrap_or(VERGE);
                 let slot = if side > 0.0 { &mut left } else if side < 0.0 { &mut right } else { continue };
                 if slot.is_none_or(|s| dist < s.0) {
-                    *slot = Some((dist, id));
+                    *slot = Some((dist, c));
                 }
             }
-            out.push((left.map(|x| x.1), right.map(|x| x.1)));
+            let id = |s: Option<(i64, (i64, i64))>| s.map(|(_, (i, j))| scr.labels_at(i, j).first().copied().unwrap_or(VERGE));
+            out.push((id(left), id(right)));
         }
         // Cells with nothing seen on a side take the nearest cell's answer along the chain.
         for side in 0..2 {

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -39,6 +40,10 @@ class Route:
         The route in the world's terms (figure V.12).
     steps : tuple
         ``("move", left, right, distance)`` and ``("turn", degrees)`` items.
+
+    ``description`` and ``steps`` are made on first use and kept: finding the objects on
+    either side of every cell is about a third of a query's time, which a caller that only
+    follows the path does not pay. A pickled route takes them along.
     """
 
     points: npt.NDArray[np.float64]
@@ -49,8 +54,23 @@ class Route:
     clearance: float
     width: float
     word: tuple[int, ...]
-    description: str
-    steps: tuple[tuple[Any, ...], ...]
+    _core: Any = field(repr=False, compare=False)
+
+    @cached_property
+    def description(self) -> str:
+        """The route in the world's terms (figure V.12)."""
+        return str(self._core.description)
+
+    @cached_property
+    def steps(self) -> tuple[tuple[Any, ...], ...]:
+        """``("move", left, right, distance)`` and ``("turn", degrees)`` items."""
+        return tuple(self._core.steps)
+
+    def __getstate__(self) -> dict[str, Any]:
+        # The core route does not pickle (it holds the planner): its description goes instead.
+        state = dict(self.__dict__)
+        state.update(description=self.description, steps=self.steps, _core=None)
+        return state
 
 
 def find_path(
@@ -129,8 +149,7 @@ def find_path(
                 clearance=c.clearance,
                 width=c.width,
                 word=tuple(c.word),
-                description=c.description,
-                steps=tuple(c.steps),
+                _core=c,
             )
         )
     return out

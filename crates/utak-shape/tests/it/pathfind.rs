@@ -1,6 +1,6 @@
 //! Skeletal routes against the visibility-graph oracle.
 use crate::common::*;
-use utak_shape::pathfind::{Planner, Query};
+use utak_shape::pathfind::{Planner, Query, Route};
 use utak_shape::visibility::shortest_path;
 
 #[test]
@@ -75,5 +75,29 @@ fn route_width_is_the_euclidean_distance_to_the_nearest_obstacle_cell() {
             }
         }
         assert!((r.width - want).abs() < 1e-9, "seed {seed}: width {} but nearest obstacle cell at {want}", r.width);
+    }
+}
+
+/// A query that asks for no descriptions finds the same routes, with empty steps, and
+/// describing them afterwards gives the steps a described query gives.
+#[test]
+fn routes_described_later_equal_routes_described_at_once() {
+    for seed in 0..4u64 {
+        let objs = clutter(seed, 10, 50.0);
+        let scr = screen(&objs, 50.0, 1.0);
+        let planner = Planner::new(scr.clone()).unwrap();
+        let mut rng = Rng(seed + 77);
+        for _ in 0..3 {
+            let (s, g) = (free_point(&mut rng, &scr, 50.0, 1.0), free_point(&mut rng, &scr, 50.0, 1.0));
+            let q = Query::new(s, g).k(3);
+            let described = planner.find(&q).unwrap();
+            let quick = planner.find(&q.clone().describe(false)).unwrap();
+            assert_eq!(quick.len(), described.len());
+            for (a, b) in quick.iter().zip(&described) {
+                assert!(a.steps.is_empty() && !b.steps.is_empty(), "seed {seed}");
+                assert_eq!(planner.describe(a), b.steps, "seed {seed}");
+                assert_eq!(Route { steps: b.steps.clone(), ..a.clone() }, *b, "seed {seed}");
+            }
+        }
     }
 }

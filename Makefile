@@ -24,6 +24,7 @@ test-rust:
 
 test-python: install
 	$(PY) -m pytest -q
+	$(PY) -m mypy python/utak
 	$(PY) -m mypy.stubtest utak._core --allowlist tests/stubtest_allowlist.txt
 
 test: test-rust test-python

@@ -102,7 +102,7 @@ class Tabletop:
         focus_levels: int = 7,
     ) -> None:
         self.world = World.coerce(world)
-        self._options = dict(mode=mode, epsilon=epsilon, min_gap=min_gap, strict_grasp=strict_grasp, focus_levels=focus_levels)
+        self._options: dict[str, Any] = dict(mode=mode, epsilon=epsilon, min_gap=min_gap, strict_grasp=strict_grasp, focus_levels=focus_levels)
         self._t = _core.Tabletop(*self.world._core_args(), **self._options)
         self._names = self._t.object_names()
         self.objects: dict[str, ObjectView] = {n: ObjectView(self._t, k) for k, n in enumerate(self._names)}

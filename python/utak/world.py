@@ -144,9 +144,9 @@ class World:
             movable = o.get("movable", False)
             if not isinstance(movable, bool):
                 raise WorldError(oname, "movable", f"{movable!r} must be true or false")
-            unknown = set(o) - {"name", "colour", "movable", "polygon"}
-            if unknown:
-                raise WorldError(oname, sorted(unknown)[0], "is not a field of an object")
+            extra = set(o) - {"name", "colour", "movable", "polygon"}
+            if extra:
+                raise WorldError(oname, sorted(extra)[0], "is not a field of an object")
             poly = np.array(_points(o.get("polygon"), oname, "polygon"), dtype=np.float64)
             poly.setflags(write=False)
             objects.append(WorldObject(oname, colour, movable, poly))

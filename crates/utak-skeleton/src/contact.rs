@@ -203,9 +203,10 @@ impl Contacts {
         let mut value: Vec<f64> = crate::pool::take_stale(n);
         crate::grid::fill_ring(&mut diagonals, g.pw, g.ph, 0);
         crate::grid::fill_ring(&mut value, g.pw, g.ph, 0.0);
-        // Obstacle cells are their own contact; free cells get EMPTY in the first scan.
+        // Obstacle cells are their own contact, free cells start with none: the ring's
+        // here, the image's in the first scan (a pass over the array fewer).
         let mut ct = crate::pool::take_stale(n);
-        ct.iter_mut().enumerate().for_each(|(p, c)| *c = p as u32);
+        crate::grid::ring_with(&mut ct, g.pw, g.ph, |p| p as u32);
         let mut c = Contacts { ct, pool: Vec::new() };
         let up = [-1, -pw - 1, -pw, -pw + 1];
         let lo = [1, pw + 1, pw, pw - 1];
@@ -232,13 +233,11 @@ impl Contacts {
                 // An obstacle's candidate is 0, below any height: it stays 0.
                 chain::<false>(&cand, above[r - 1], &mut here[..w]);
             }
-            for i in 0..w {
-                if free(r + i) {
-                    c.ct[r + i] = EMPTY;
-                } else {
-                    diagonals[r + i] = 0;
-                }
+            let ct = &mut c.ct[r..r + w];
+            for (i, x) in ct.iter_mut().enumerate() {
+                *x = if free(r + i) { EMPTY } else { (r + i) as u32 };
             }
+            diagonals[r..r + w].fill(0);
         }
         // Backward: heights over LOWER links, each cell starting from its forward height,
         // then the unions over its LOWER parents.

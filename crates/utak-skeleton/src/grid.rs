@@ -95,6 +95,15 @@ pub(crate) fn fill_ring<T: Copy>(v: &mut [T], pw: usize, ph: usize, x: T) {
     }
 }
 
+/// Set each element of the ring of a padded `pw x ph` array to `f` of its index.
+pub(crate) fn ring_with<T>(v: &mut [T], pw: usize, ph: usize, f: impl Fn(usize) -> T) {
+    let rows = (0..PAD * pw).chain((ph - PAD) * pw..ph * pw);
+    let sides = (PAD..ph - PAD).flat_map(|j| (j * pw..j * pw + PAD).chain((j + 1) * pw - PAD..(j + 1) * pw));
+    for p in rows.chain(sides) {
+        v[p] = f(p);
+    }
+}
+
 impl Drop for Grid {
     fn drop(&mut self) {
         crate::pool::give(std::mem::take(&mut self.labels));

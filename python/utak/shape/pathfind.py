@@ -43,7 +43,8 @@ class Route:
 
     ``description`` and ``steps`` are made on first use and kept: finding the objects on
     either side of every cell is about a third of a query's time, which a caller that only
-    follows the path does not pay. A pickled route takes them along.
+    follows the path does not pay. Until then a route keeps its screen's planner alive; a
+    pickled route takes its description along instead.
     """
 
     points: npt.NDArray[np.float64]

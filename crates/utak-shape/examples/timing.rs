@@ -1,4 +1,5 @@
-//! Phase timings of the planner on a cluttered 1024-unit room (`UTAK_SHAPE_TIMING=1`).
+//! Phase timings of the planner on a cluttered 1024-unit room (`UTAK_SHAPE_TIMING=1`); `K`
+//! routes a random query, `REPEAT` rounds of them, `DESCRIBE=0` leaves them undescribed.
 mod common;
 use utak_shape::pathfind::{Planner, Query};
 use utak_shape::screen::{Screen, Window};
@@ -26,6 +27,8 @@ fn main() {
     }
     // Random queries as in benchmarks/bench_shape.py (clearance >= 3), `K` routes each.
     let k: usize = std::env::var("K").ok().and_then(|v| v.parse().ok()).unwrap_or(1);
+    // DESCRIBE=0: leave the routes undescribed, as the Python API does until asked.
+    let describe = std::env::var("DESCRIBE").map_or(true, |v| v != "0");
     let mut seed = 7u64;
     let mut rnd = || {
         seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
@@ -35,7 +38,7 @@ fn main() {
     while qs.len() < 100 {
         let (a, b) = (P2::new(rnd(), rnd()), P2::new(rnd(), rnd()));
         if p.screen.cartesian.distance(a) >= 3.0 && p.screen.cartesian.distance(b) >= 3.0 {
-            qs.push(Query::new(a, b).k(k));
+            qs.push(Query::new(a, b).k(k).describe(describe));
         }
     }
     let repeat: usize = std::env::var("REPEAT").ok().and_then(|v| v.parse().ok()).unwrap_or(1);

@@ -514,3 +514,34 @@ fn parent_masks(value: &[f64], r: usize, w: usize, offs: &[isize; 4], mask: &mut
             | ((n[3][i] + LINK8[3] < thr) as u8) << 3;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The scans as dispatched (compiled for AVX2 on a processor that has it) give the
+        /// plain x86-64 build's heights and contacts bit for bit.
+        #[test]
+        fn wide_scans_equal_plain_scans(w in 1usize..70, h in 1usize..40, seed in any::<u64>(), density in 0u64..40) {
+            let mut s = seed | 1;
+            let labels: Vec<i32> = (0..w * h)
+                .map(|_| {
+                    s ^= s << 13;
+                    s ^= s >> 7;
+                    s ^= s << 17;
+                    if s % 100 < density { 1 + (s >> 40) as i32 % 3 } else { 0 }
+                })
+                .collect();
+            let g = Grid::from_labels(&labels, w, h).unwrap();
+            let (h1, c1) = Contacts::scans8(&g, &mut |_: &Contacts, _| {});
+            let (h2, c2) = Contacts::scans8_body(&g, &mut |_: &Contacts, _| {});
+            prop_assert_eq!(h1.value.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), h2.value.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+            for p in 0..g.labels.len() {
+                prop_assert_eq!(h1.exact(p), h2.exact(p));
+                prop_assert_eq!(c1.get(p), c2.get(p));
+            }
+        }
+    }
+}

@@ -10,7 +10,7 @@
 //! mending is short wherever a cell's height does not come along the row.
 
 /// Number of pieces followed side by side.
-pub(crate) const RUNS: usize = 4;
+const RUNS: usize = 4;
 
 /// Rows shorter than this are done by the plain loop.
 const MIN_LEN: usize = 16 * RUNS;

@@ -198,7 +198,7 @@ impl Contacts {
         let pw = pwu as isize;
         let free = |p: usize| g.labels[p] == 0;
         // Every element is written before it is read: the ring here, the image cells in the
-        // first scan (obstacles 0, the diagonal links of free cells in the last one).
+        // first scan (values) or the last (diagonal links).
         let mut diagonals = crate::pool::take_stale::<u16>(n);
         let mut value: Vec<f64> = crate::pool::take_stale(n);
         crate::grid::fill_ring(&mut diagonals, g.pw, g.ph, 0);
@@ -237,7 +237,6 @@ impl Contacts {
             for (i, x) in ct.iter_mut().enumerate() {
                 *x = if free(r + i) { EMPTY } else { (r + i) as u32 };
             }
-            diagonals[r..r + w].fill(0);
         }
         // Backward: heights over LOWER links, each cell starting from its forward height,
         // then the unions over its LOWER parents.
@@ -261,12 +260,11 @@ impl Contacts {
                 }
             }
         }
-        // Forward again: unions over UPPER parents, then the exact height from a contact
-        // (an octile distance; any contact gives the same one) and its float, then `done`.
-        // Division by `pw` as a multiply and shift (see below).
-        let magic = (1u128 << 52).div_ceil(pwu as u128);
-        let ph = g.ph as i64;
-        let bias = ph * pwu as i64 + pwu as i64 / 2;
+        // Forward again: unions over UPPER parents and `done`, cell by cell, keeping each
+        // cell's first contact (an obstacle its own); then, for the whole row at once (it
+        // vectorises), the exact height from that contact (an octile distance; any contact
+        // gives the same one) and its float.
+        let mut first = vec![0u32; w];
         for j in 0..g.h {
             let r = row(j);
             // The masks from the floats carried along the scans for this row and the final
@@ -275,25 +273,15 @@ impl Contacts {
             for (i, &m) in mask.iter().enumerate() {
                 let p = r + i;
                 if !free(p) {
+                    first[i] = p as u32;
                     continue;
                 }
                 c.pass_mask(p, &up, m, true, &mut scratch);
                 let cv = c.ct[p];
-                let q = if cv & FLAG == 0 { cv } else { c.pool[(cv & !FLAG) as usize + 1] } as i64;
-                let d = q - p as i64;
-                // The row offset `dy` is `d / pw` rounded: |dx| <= the height <= (w + 1) / 2,
-                // so `d + bias` divided by `pw` is `dy + ph` plus a fraction at least `1 / pw`
-                // from either integer, which the multiply-shift (error below 2^-21 for
-                // `d + bias < 2^31`) cannot cross.
-                let dy = (((d + bias) as u128 * magic) >> 52) as i64 - ph;
-                let (ax, ay) = ((d - dy * pw as i64).abs(), dy.abs());
-                let (hi, lo) = (ax.max(ay) as i32, ax.min(ay) as i32);
-                let e = crate::arith::Exact::new(hi - lo, lo, 0);
-                // `lo <= height < 2^15`: the fused scans' images have w + h < 2^15.
-                diagonals[p] = lo as u16;
-                value[p] = e.value();
+                first[i] = if cv & FLAG == 0 { cv } else { c.pool[(cv & !FLAG) as usize + 1] };
                 done.done(&c, p);
             }
+            octile_row(&first, r, pwu, g.ph, &mut diagonals[r..r + w], &mut value[r..r + w]);
             done.row_done(&value, r);
         }
         (Heights::octile(diagonals, value), c)
@@ -483,6 +471,33 @@ pub fn neighbourly_cells(a: u32, b: u32, pw: usize) -> bool {
 /// ```
 pub fn neighbourly_sets(a: &[u32], b: &[u32], pw: usize) -> bool {
     a.iter().any(|&x| b.iter().any(|&y| neighbourly_cells(x, y, pw)))
+}
+
+/// The octile heights of the cells of the row starting at padded index `r`, from a nearest
+/// obstacle cell of each (`first[i]`, padded; an obstacle's is itself): the number of
+/// diagonal links and the float of `(hi - lo) + lo * sqrt2`, as
+/// [`crate::arith::Exact::value`] rounds it.
+///
+/// The row offset of a contact `d = q - p` is `d / pw` rounded: `|dx| <= (w + 1) / 2`, so
+/// `d + ph * pw + pw / 2` divided by `pw` is `dy + ph` plus a fraction at least `1 / pw`
+/// from either integer; the float quotient (relative error 2^-52, absolute below 2^-21 for
+/// values under 2^31) cannot cross one, and truncation gives `dy + ph`. In floats and
+/// 32-bit lanes so that the loop vectorises (the fused scans' images have `w + h < 2^15`).
+#[inline(always)]
+fn octile_row(first: &[u32], r: usize, pw: usize, ph: usize, diagonals: &mut [u16], value: &mut [f64]) {
+    let n = first.len();
+    let (diagonals, value) = (&mut diagonals[..n], &mut value[..n]);
+    let (pwi, phi) = (pw as i32, ph as i32);
+    let bias = phi * pwi + pwi / 2;
+    let inv = 1.0 / pw as f64;
+    for i in 0..n {
+        let d = first[i] as i32 - (r + i) as i32;
+        let dy = (((d + bias) as f64 * inv) as i32) - phi;
+        let (ax, ay) = ((d - dy * pwi).abs(), dy.abs());
+        let (hi, lo) = (ax.max(ay), ax.min(ay));
+        diagonals[i] = lo as u16;
+        value[i] = (hi - lo) as f64 + lo as f64 * crate::arith::SQRT2;
+    }
 }
 
 /// Lengths of the 8-connected links in the order of `UPPER8` and `LOWER8` (HV, diagonal,

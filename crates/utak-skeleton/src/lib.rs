@@ -267,7 +267,7 @@ impl Skeleton {
             Some(rows) => rows.finish(&grid),
             None => ridge::coarse_state(&grid, &heights, &ridge, points.as_ref()),
         };
-        hg.mark_by(&grid, |p| band[p] & ridge::IN != 0, &ridge, points.as_ref());
+        hg.mark_band(&grid, &band, &ridge, points.as_ref());
         pool::give(band);
         hg.thin(&grid, &heights);
         let mut graph = SkeletalGraph::from_half_grid(&hg, &grid, &heights);

@@ -52,6 +52,9 @@ pub struct HalfGrid {
     pub h: usize,
     /// State bits per point ([`IN`], [`ANCHOR`], ...).
     pub state: Vec<u8>,
+    /// The padded cells that can carry points of the set, ascending, when known (see
+    /// [`HalfGrid::mark_band`]); thinning only takes points out, so it stays true.
+    cells: Option<Vec<u32>>,
 }
 
 /// Whether a point with this neighbourhood mask is simple for 8-connected foreground and
@@ -351,6 +354,34 @@ fn coarse_visit(st: &mut [u8], p: usize, pw: usize, table: &[bool; 256], queue: 
     }
 }
 
+/// The padded cells off the outer ring of the padding, ascending (those whose points
+/// [`HalfGrid::mark`] sets).
+fn interior(g: &Grid) -> impl Iterator<Item = usize> + '_ {
+    (1..g.ph - 1).flat_map(move |py| (1..g.pw - 1).map(move |px| py * g.pw + px))
+}
+
+/// The indices of the bytes of `s` with a bit of `bit` set, ascending; read eight bytes at
+/// a time, skipping empty words (the sets looked for are sparse).
+fn set_bytes(s: &[u8], bit: u8) -> impl Iterator<Item = usize> + '_ {
+    let any = 0x0101_0101_0101_0101u64 * bit as u64;
+    let words = s.len().div_ceil(8);
+    (0..words).flat_map(move |k| {
+        let c = &s[8 * k..(8 * k + 8).min(s.len())];
+        let mut b = [0u8; 8];
+        b[..c.len()].copy_from_slice(c);
+        let word = u64::from_le_bytes(b) & any;
+        // One bit per set byte, at the byte's position.
+        let mut m = if word == 0 { 0 } else { (0..c.len()).filter(|&i| c[i] & bit != 0).fold(0u8, |m, i| m | 1 << i) };
+        std::iter::from_fn(move || {
+            (m != 0).then(|| {
+                let i = m.trailing_zeros() as usize;
+                m &= m - 1;
+                8 * k + i
+            })
+        })
+    })
+}
+
 /// [`HalfGrid::cells_of`] for point `x` of a half-grid of width `half_w` (for callers that
 /// keep only the width, as the skeletal graph does).
 #[inline(always)]
@@ -390,46 +421,67 @@ impl HalfGrid {
     pub fn new(g: &Grid) -> HalfGrid {
         let w = 2 * g.pw - 1;
         let h = 2 * g.ph - 1;
-        HalfGrid { w, h, state: crate::pool::take(w * h, 0u8) }
+        HalfGrid { w, h, state: crate::pool::take(w * h, 0u8), cells: None }
     }
 
     /// Mark free points and anchors: `keep` are the cells taken as free (the free cells, or
     /// what [`coarse`] kept of them), `cells` the ridge cells, `pts` the constructed ridge
     /// points (if any).
     pub fn mark(&mut self, g: &Grid, keep: &[bool], cells: &[bool], pts: Option<&RidgePoints>) {
-        self.mark_by(g, |p| keep[p], cells, pts);
-    }
-
-    /// [`HalfGrid::mark`] with the kept cells given by a test.
-    pub(crate) fn mark_by(
-        &mut self,
-        g: &Grid,
-        f: impl Fn(usize) -> bool,
-        cells: &[bool],
-        pts: Option<&RidgePoints>,
-    ) {
-        let pw = g.pw;
-        for py in 1..g.ph - 1 {
-            for px in 1..pw - 1 {
-                let p = py * pw + px;
-                let base = (2 * py) * self.w + 2 * px;
-                if f(p) {
-                    self.state[base] = IN | if cells[p] { ANCHOR } else { 0 };
-                }
-                if f(p) && f(p + 1) {
-                    let a = pts.is_some_and(|r| r.east[p]);
-                    self.state[base + 1] = IN | if a { ANCHOR } else { 0 };
-                }
-                if f(p) && f(p + pw) {
-                    let a = pts.is_some_and(|r| r.south[p]);
-                    self.state[base + self.w] = IN | if a { ANCHOR } else { 0 };
-                }
-                if (f(p) && f(p + pw + 1)) || (f(p + 1) && f(p + pw)) {
-                    self.state[base + self.w + 1] = IN;
-                }
-            }
+        self.cells = None;
+        for p in interior(g) {
+            self.mark_cell(g, p, |p| keep[p], cells, pts);
         }
     }
+
+    /// [`HalfGrid::mark`] with the kept cells those of the coarse pass's state bytes
+    /// (`band[p] & IN`). Only a kept cell and its west neighbour can carry points (the
+    /// cell itself, the side midpoints east and south of it and the centre south-east of
+    /// it need the cell; the centre south-east of its west neighbour needs only it and the
+    /// cell below that neighbour), so only those are visited, found eight bytes at a time,
+    /// and they are kept for [`HalfGrid::thin`] and [`HalfGrid::points_in`], which then
+    /// skip the rest of the half-grid too (the band is a tenth of the image or less).
+    pub(crate) fn mark_band(&mut self, g: &Grid, band: &[u8], cells: &[bool], pts: Option<&RidgePoints>) {
+        let f = |p: usize| band[p] & IN != 0;
+        let mut list = Vec::new();
+        for q in set_bytes(band, IN) {
+            let (px, py) = (q % g.pw, q / g.pw);
+            if px < 1 || px + 1 >= g.pw || py < 1 || py + 1 >= g.ph {
+                continue;
+            }
+            if px > 1 && !f(q - 1) {
+                list.push(q as u32 - 1);
+            }
+            list.push(q as u32);
+        }
+        for &p in &list {
+            self.mark_cell(g, p as usize, f, cells, pts);
+        }
+        self.cells = Some(list);
+    }
+
+    /// The points at, east of, south of and south-east of padded cell `p` (see
+    /// [`HalfGrid::mark`]).
+    #[inline(always)]
+    fn mark_cell(&mut self, g: &Grid, p: usize, f: impl Fn(usize) -> bool, cells: &[bool], pts: Option<&RidgePoints>) {
+        let pw = g.pw;
+        let base = (2 * (p / pw)) * self.w + 2 * (p % pw);
+        if f(p) {
+            self.state[base] = IN | if cells[p] { ANCHOR } else { 0 };
+        }
+        if f(p) && f(p + 1) {
+            let a = pts.is_some_and(|r| r.east[p]);
+            self.state[base + 1] = IN | if a { ANCHOR } else { 0 };
+        }
+        if f(p) && f(p + pw) {
+            let a = pts.is_some_and(|r| r.south[p]);
+            self.state[base + self.w] = IN | if a { ANCHOR } else { 0 };
+        }
+        if (f(p) && f(p + pw + 1)) || (f(p + 1) && f(p + pw)) {
+            self.state[base + self.w + 1] = IN;
+        }
+    }
+
 
     /// The neighbourhood mask of point `x` (bit `k` set when neighbour [`RING`]`[k]` is in).
     #[inline]
@@ -499,14 +551,35 @@ impl HalfGrid {
     /// raster position only).
     #[allow(clippy::type_complexity)]
     fn keyed_points(&self, g: &Grid, h: &Heights) -> (Vec<(u16, u32)>, Vec<(u16, u32)>) {
+        match &self.cells {
+            Some(list) => self.keyed_points_of(g, h, list.iter().map(|&p| p as usize)),
+            None => self.keyed_points_of(g, h, interior(g)),
+        }
+    }
+
+    /// [`HalfGrid::keyed_points`] of the points of `cells` (ascending padded cells; the
+    /// points of the others must be out).
+    #[allow(clippy::type_complexity)]
+    fn keyed_points_of(
+        &self,
+        g: &Grid,
+        h: &Heights,
+        cells: impl Iterator<Item = usize>,
+    ) -> (Vec<(u16, u32)>, Vec<(u16, u32)>) {
         let (mut points, mut anchors) = (Vec::new(), Vec::new());
         // The points of the half-grid row below the cells' row, appended after it.
         let (mut points_below, mut anchors_below) = (Vec::new(), Vec::new());
         let v = &h.value;
         let q = |k: f64| k.min(u16::MAX as f64) as u16;
-        for py in 1..g.ph - 1 {
-            for px in 1..g.pw - 1 {
-                let p = py * g.pw + px;
+        let mut row = usize::MAX;
+        for p in cells {
+            let (px, py) = (p % g.pw, p / g.pw);
+            if py != row {
+                points.append(&mut points_below);
+                anchors.append(&mut anchors_below);
+                row = py;
+            }
+            {
                 let x = 2 * py * self.w + 2 * px;
                 // Only a kept cell has points of the band at or right/below it.
                 if self.state[x] & IN == 0
@@ -536,9 +609,9 @@ impl HalfGrid {
                     }
                 }
             }
-            points.append(&mut points_below);
-            anchors.append(&mut anchors_below);
         }
+        points.append(&mut points_below);
+        anchors.append(&mut anchors_below);
         (points, anchors)
     }
 
@@ -593,24 +666,29 @@ impl HalfGrid {
     /// assert_eq!(hg.points_in(), vec![17]);
     /// ```
     pub fn points_in(&self) -> Vec<u32> {
-        const ANY: u64 = 0x0101_0101_0101_0101 * IN as u64;
+        let Some(list) = &self.cells else {
+            return set_bytes(&self.state, IN).map(|x| x as u32).collect();
+        };
+        // The points of a cell row lie on two half-grid rows: the upper row's (the cell and
+        // its east midpoint) for every cell of the row, then the lower row's.
+        let pw = self.w.div_ceil(2); // the half-grid is 2 pw - 1 wide
         let mut out = Vec::new();
-        let chunks = self.state.chunks_exact(8);
-        let tail = chunks.remainder();
-        for (k, c) in chunks.enumerate() {
-            let word = u64::from_le_bytes(c.try_into().expect("chunks of 8"));
-            if word & ANY != 0 {
-                for (i, &s) in c.iter().enumerate() {
-                    if s & IN != 0 {
-                        out.push((8 * k + i) as u32);
+        let mut k = 0;
+        while k < list.len() {
+            let py = list[k] as usize / pw;
+            let end = k + list[k..].iter().take_while(|&&p| p as usize / pw == py).count();
+            for below in [0, self.w] {
+                for &p in &list[k..end] {
+                    let x = 2 * py * self.w + 2 * (p as usize % pw) + below;
+                    for y in [x, x + 1] {
+                        if self.state[y] & IN != 0 {
+                            out.push(y as u32);
+                        }
                     }
                 }
             }
+            k = end;
         }
-        let base = self.state.len() - tail.len();
-        out.extend(
-            tail.iter().enumerate().filter(|(_, &s)| s & IN != 0).map(|(i, _)| (base + i) as u32),
-        );
         out
     }
 
@@ -641,5 +719,39 @@ impl HalfGrid {
         }
         out.sort_unstable();
         out.dedup();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::Connectivity;
+
+    /// Marking only the band's cells (and their west neighbours) sets the same points as
+    /// marking every cell, and thinning and listing the points then look only there: the
+    /// same keyed points, the same thinned half-grid, the same points in.
+    #[test]
+    fn the_band_marks_and_thins_as_the_whole_half_grid_does() {
+        for seed in 0..1500 {
+            let (img, w, h) = crate::reference::image(seed);
+            let g = Grid::from_labels(&img, w, h).unwrap();
+            for conn in [Connectivity::C8, Connectivity::C16] {
+                let (hts, _, r, p) = RidgePoints::scans(&g, conn);
+                let band = coarse_state(&g, &hts, &r, Some(&p));
+                let keep: Vec<bool> = band.iter().map(|&s| s & IN != 0).collect();
+                let mut whole = HalfGrid::new(&g);
+                whole.mark(&g, &keep, &r, Some(&p));
+                let mut sparse = HalfGrid::new(&g);
+                sparse.mark_band(&g, &band, &r, Some(&p));
+                assert_eq!(whole.state, sparse.state, "seed {seed}");
+                assert_eq!(whole.keyed_points(&g, &hts), sparse.keyed_points(&g, &hts), "seed {seed}");
+                whole.thin(&g, &hts);
+                sparse.thin(&g, &hts);
+                assert_eq!(whole.state, sparse.state, "seed {seed}");
+                let brute: Vec<u32> = (0..whole.state.len()).filter(|&x| whole.state[x] & IN != 0).map(|x| x as u32).collect();
+                assert_eq!(whole.points_in(), brute, "seed {seed}");
+                assert_eq!(sparse.points_in(), brute, "seed {seed}");
+            }
+        }
     }
 }

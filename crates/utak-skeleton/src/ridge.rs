@@ -363,15 +363,16 @@ fn interior(g: &Grid) -> impl Iterator<Item = usize> + '_ {
 /// The indices of the bytes of `s` with a bit of `bit` set, ascending; read eight bytes at
 /// a time, skipping empty words (the sets looked for are sparse).
 fn set_bytes(s: &[u8], bit: u8) -> impl Iterator<Item = usize> + '_ {
-    let any = 0x0101_0101_0101_0101u64 * bit as u64;
-    let words = s.len().div_ceil(8);
-    (0..words).flat_map(move |k| {
+    debug_assert!(bit.is_power_of_two());
+    let shift = bit.trailing_zeros();
+    (0..s.len().div_ceil(8)).flat_map(move |k| {
         let c = &s[8 * k..(8 * k + 8).min(s.len())];
         let mut b = [0u8; 8];
         b[..c.len()].copy_from_slice(c);
-        let word = u64::from_le_bytes(b) & any;
-        // One bit per set byte, at the byte's position.
-        let mut m = if word == 0 { 0 } else { (0..c.len()).filter(|&i| c[i] & bit != 0).fold(0u8, |m, i| m | 1 << i) };
+        // The bit of each byte moved to its lowest place, then the eight gathered into one
+        // byte by a multiply (byte i's to bit i; no two partial products overlap).
+        let low = (u64::from_le_bytes(b) >> shift) & 0x0101_0101_0101_0101;
+        let mut m = (low.wrapping_mul(0x0102_0408_1020_4080) >> 56) as u8;
         std::iter::from_fn(move || {
             (m != 0).then(|| {
                 let i = m.trailing_zeros() as usize;
@@ -726,6 +727,26 @@ impl HalfGrid {
 mod tests {
     use super::*;
     use crate::grid::Connectivity;
+
+    /// The set bytes are found eight at a time: the same as looking at each.
+    #[test]
+    fn set_bytes_finds_each_set_byte() {
+        let mut x = 12345u64;
+        for len in 0..70 {
+            let s: Vec<u8> = (0..len)
+                .map(|_| {
+                    x ^= x << 13;
+                    x ^= x >> 7;
+                    x ^= x << 17;
+                    (x % 256) as u8 & (IN | ANCHOR | DONE)
+                })
+                .collect();
+            for bit in [IN, ANCHOR, DONE] {
+                let want: Vec<usize> = (0..len).filter(|&i| s[i] & bit != 0).collect();
+                assert_eq!(set_bytes(&s, bit).collect::<Vec<_>>(), want, "length {len}, bit {bit}");
+            }
+        }
+    }
 
     /// Marking only the band's cells (and their west neighbours) sets the same points as
     /// marking every cell, and thinning and listing the points then look only there: the

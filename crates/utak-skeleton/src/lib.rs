@@ -17,6 +17,7 @@
 #![warn(missing_docs)]
 
 pub mod arith;
+mod coarse;
 pub mod contact;
 pub mod csquare;
 pub mod euclid;

@@ -19,7 +19,9 @@
 //! For speed the removal runs twice: first on the network's cells ([`coarse`], keeping the
 //! ridge cells and both cells of every constructed point), then on the half-grid built over
 //! the band of cells that remains ([`HalfGrid::thin`]). Each pass removes only simple points,
-//! so the guarantee holds for the two together.
+//! so the guarantee holds for the two together. The coarse pass follows in order only the
+//! cells where the order can matter (the crate-private `coarse` module): elsewhere each cell is removed at
+//! its turn, as a grassfire from the obstacles would.
 use crate::contact::Contacts;
 use crate::grid::Grid;
 use crate::skel1::Heights;
@@ -29,8 +31,10 @@ use crate::skel3::RidgePoints;
 pub const IN: u8 = 1;
 /// A ridge point (never removed in the first phase).
 pub const ANCHOR: u8 = 2;
-const DONE: u8 = 4;
-const QUEUED: u8 = 8;
+/// Looked at (the coarse pass and thinning).
+pub(crate) const DONE: u8 = 4;
+/// Waiting for a second look.
+pub(crate) const QUEUED: u8 = 8;
 
 /// Offsets of the 8 neighbours in the order of the bits of a neighbourhood mask.
 pub const RING: [(i64, i64); 8] =
@@ -177,18 +181,13 @@ pub(crate) fn coarse_state(
 }
 
 /// The first stage of the coarse pass, a row at a time: each free cell's state (in the set,
-/// an anchor or not) and bucket (`floor(4 * height)`), and the number of free non-anchor
-/// cells per bucket. A row can be done as soon as its heights, its ridge cells and the
+/// an anchor or not) and bucket (`floor(4 * height)`). A row can be done as soon as its heights, its ridge cells and the
 /// constructed points on its four sides are final, so the fused 8-connected scans do it
 /// one row behind their last scan, on rows still in cache ([`CoarseRows::finish`] then
 /// removes the cells).
 pub(crate) struct CoarseRows {
     st: Vec<u8>,
     bucket: Vec<u16>,
-    // Grown to the highest bucket met (rarely more than a few hundred), rather than all
-    // 2^16 buckets zeroed and scanned on every call; four tallies, by column, so that a run
-    // of equal buckets does not wait on one counter's store.
-    counts: [Vec<u32>; 4],
 }
 
 impl CoarseRows {
@@ -196,13 +195,10 @@ impl CoarseRows {
         // Every byte is written: the image cells row by row, the ring here.
         let mut st = crate::pool::take_stale::<u8>(g.labels.len());
         crate::grid::fill_ring(&mut st, g.pw, g.ph, 0);
-        // Read only where written (the free cells that are not anchors).
+        // Written for the image's cells; the ring's are stale, and never used (its cells
+        // are not free).
         let bucket = crate::pool::take_stale::<u16>(g.labels.len());
-        CoarseRows {
-            st,
-            bucket,
-            counts: [vec![0u32; 256], vec![0u32; 256], vec![0u32; 256], vec![0u32; 256]],
-        }
+        CoarseRows { st, bucket }
     }
 
     /// The image row starting at padded index `r`; `east` and `south` are the constructed
@@ -233,83 +229,20 @@ impl CoarseRows {
         for i in 0..w {
             bk[i] = (4.0 * v[i]).min(u16::MAX as f64) as u16;
         }
-        for i in 0..w {
-            if out[i] == IN {
-                let (b, c) = (bk[i] as usize, &mut self.counts[i & 3]);
-                if b >= c.len() {
-                    c.resize(b + 1, 0);
-                }
-                c[b] += 1;
-            }
-        }
     }
 
-    /// Remove the cells, lowest bucket first; the state bytes of the cells (a cell is kept
-    /// when its [`IN`] bit is set).
+    /// Remove the cells, lowest bucket first (following in order only the cells where that
+    /// order matters, [`crate::coarse`]); the state bytes of the cells (a cell is kept when
+    /// its [`IN`] bit is set).
     pub(crate) fn finish(self, g: &Grid) -> Vec<u8> {
-        let CoarseRows { mut st, bucket, counts } = self;
-        let table = simple();
-        let (pw, w) = (g.pw, g.w);
-        let pad = crate::grid::PAD;
-        let row = |j: usize| (j + pad) * pw + pad;
-        let nb = counts
-            .iter()
-            .map(|c| c.iter().rposition(|&x| x > 0).map_or(0, |b| b + 1))
-            .max()
-            .unwrap_or(0);
-        let mut start = vec![0u32; nb + 1];
-        for b in 0..nb {
-            let c: u32 = counts.iter().map(|c| c.get(b).copied().unwrap_or(0)).sum();
-            start[b + 1] = start[b] + c;
-        }
-        let mut fill = start.clone();
-        let mut order = crate::pool::take_stale::<u32>(start[nb] as usize);
-        // The next slot of the current run's bucket stays in a register while the bucket
-        // repeats (it does along rows parallel to a wall).
-        let (mut cur, mut at) = (usize::MAX, 0u32);
-        for j in 0..g.h {
-            let r = row(j);
-            for p in r..r + w {
-                if st[p] == IN {
-                    let b = bucket[p] as usize;
-                    if b != cur {
-                        if cur != usize::MAX {
-                            fill[cur] = at;
-                        }
-                        (cur, at) = (b, fill[b]);
-                    }
-                    order[at as usize] = p as u32;
-                    at += 1;
-                }
-            }
-        }
+        let CoarseRows { mut st, bucket } = self;
+        crate::coarse::remove(g, &mut st, &bucket, simple());
         crate::pool::give(bucket);
-        let mut queue: Vec<u32> = Vec::new();
-        for b in 0..nb {
-            for k in start[b] as usize..start[b + 1] as usize {
-                // The cells of a bucket are spread over the image: fetch the rows round a
-                // cell some visits ahead, so that its neighbours are in cache when visited
-                // (on images past the caches the visits were mostly waiting on memory).
-                if let Some(&q) = order.get(k + AHEAD) {
-                    prefetch_rows(&st, q as usize, pw);
-                }
-                coarse_visit(&mut st, order[k] as usize, pw, table, &mut queue);
-            }
-            let mut head = 0;
-            while head < queue.len() {
-                let p = queue[head] as usize;
-                head += 1;
-                st[p] &= !QUEUED;
-                coarse_visit(&mut st, p, pw, table, &mut queue);
-            }
-            queue.clear();
-        }
-        crate::pool::give(order);
         st
     }
 }
 
-/// How many visits ahead [`CoarseRows::finish`] and [`HalfGrid::thin`] fetch a cell's rows.
+/// How many visits ahead [`HalfGrid::thin`] fetches a point's rows.
 const AHEAD: usize = 16;
 
 /// Hint the cache to fetch the three rows (of width `pw`) of cell `p`'s neighbourhood.
@@ -317,40 +250,6 @@ const AHEAD: usize = 16;
 fn prefetch_rows(st: &[u8], p: usize, pw: usize) {
     for y in [p.wrapping_sub(pw), p, p + pw] {
         crate::hint::prefetch(st, y);
-    }
-}
-
-/// One step of [`coarse`]: remove cell `p` if it is simple, and queue its neighbours that
-/// were already examined (their neighbourhood changed).
-#[inline(always)]
-fn coarse_visit(st: &mut [u8], p: usize, pw: usize, table: &[bool; 256], queue: &mut Vec<u32>) {
-    assert!(p > pw && p + pw + 1 < st.len(), "cell {p} has no full neighbourhood");
-    // SAFETY: every index below lies between p - pw - 1 and p + pw + 1 (asserted).
-    let get = |st: &[u8], y: usize| unsafe { *st.get_unchecked(y) };
-    let s = get(st, p);
-    if s & IN == 0 {
-        return;
-    }
-    st[p] = s | DONE;
-    let nb = [p + 1, p + 1 - pw, p - pw, p - 1 - pw, p - 1, p - 1 + pw, p + pw, p + 1 + pw];
-    let mut m = 0u8;
-    for (k, &y) in nb.iter().enumerate() {
-        m |= (get(st, y) & IN) << k;
-    }
-    if !table[m as usize] {
-        return;
-    }
-    st[p] &= !IN;
-    // Only neighbours in the set can need a second look: skip the rest at once.
-    let mut rest = m;
-    while rest != 0 {
-        let y = nb[rest.trailing_zeros() as usize];
-        rest &= rest - 1;
-        let t = get(st, y);
-        if t & (IN | ANCHOR | DONE | QUEUED) == IN | DONE {
-            st[y] = t | QUEUED;
-            queue.push(y as u32);
-        }
     }
 }
 
@@ -531,7 +430,8 @@ impl HalfGrid {
         let mut queue: Vec<u32> = Vec::new();
         for b in 0..start.len() - 1 {
             for k in start[b] as usize..start[b + 1] as usize {
-                // As in the coarse pass: a bucket's points are spread over the half-grid.
+                // A bucket's points are spread over the half-grid: fetch the rows round a
+                // point some visits ahead, so that its neighbours are in cache when visited.
                 if let Some(&y) = order.get(k + AHEAD) {
                     prefetch_rows(&self.state, y as usize, self.w);
                 }

@@ -492,7 +492,9 @@ fn octile_row(first: &[u32], r: usize, pw: usize, ph: usize, diagonals: &mut [u1
     let inv = 1.0 / pw as f64;
     for i in 0..n {
         let d = first[i] as i32 - (r + i) as i32;
-        let dy = (((d + bias) as f64 * inv) as i32) - phi;
+        // SAFETY: `d + bias` is a positive `i32` and `inv <= 1`, so the product lies in
+        // [0, 2^31) and truncates to an `i32` (the checked `as` does not vectorise).
+        let dy = unsafe { ((d + bias) as f64 * inv).to_int_unchecked::<i32>() } - phi;
         let (ax, ay) = ((d - dy * pwi).abs(), dy.abs());
         let (hi, lo) = (ax.max(ay), ax.min(ay));
         diagonals[i] = lo as u16;

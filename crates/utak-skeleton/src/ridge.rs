@@ -203,7 +203,7 @@ impl CoarseRows {
 
     /// The image row starting at padded index `r`; `east` and `south` are the constructed
     /// points (all `false` without SKEL-3).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn row(
         &mut self,
         g: &Grid,
@@ -227,7 +227,7 @@ impl CoarseRows {
         let v = &value[r..r + w];
         let bk = &mut self.bucket[r..r + w];
         for i in 0..w {
-            bk[i] = (4.0 * v[i]).min(u16::MAX as f64) as u16;
+            bk[i] = bucket_of(v[i]);
         }
     }
 
@@ -240,6 +240,14 @@ impl CoarseRows {
         crate::pool::give(bucket);
         st
     }
+}
+
+/// The coarse pass's bucket of a height: `floor(4 * height)`, saturated at `u16::MAX`.
+#[inline(always)]
+fn bucket_of(v: f64) -> u16 {
+    // `min` and `max` return the other argument for a NaN, so the float is a number in
+    // [0, 65535]. SAFETY: it truncates to an `i32` (the checked `as` does not vectorise).
+    unsafe { (4.0 * v).min(u16::MAX as f64).max(0.0).to_int_unchecked::<i32>() as u16 }
 }
 
 /// How many visits ahead [`HalfGrid::thin`] fetches a point's rows.

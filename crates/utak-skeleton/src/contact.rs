@@ -20,6 +20,17 @@ use crate::skel1::{links, offsets, Heights};
 pub(crate) trait CellDone {
     /// Handle free cell `p`.
     fn done(&mut self, c: &Contacts, p: usize);
+    /// Handle the free cells of the image row starting at padded index `r` (`w` cells), in
+    /// order, once all of them are final (the fused 8-connected scans call this instead of
+    /// [`CellDone::done`] cell by cell, so that an implementation can sift the row at once).
+    #[inline(always)]
+    fn row(&mut self, c: &Contacts, labels: &[i32], r: usize, w: usize) {
+        for p in r..r + w {
+            if labels[p] == 0 {
+                self.done(c, p);
+            }
+        }
+    }
     /// Every cell of the image row starting at padded index `r` has been handled, and its
     /// floats are final (the fused 8-connected scans only).
     #[inline(always)]
@@ -33,8 +44,10 @@ impl<F: FnMut(&Contacts, usize)> CellDone for F {
     }
 }
 
-const FLAG: u32 = 1 << 31;
-const EMPTY: u32 = u32::MAX;
+/// The bit of a raw entry that points into the pool ([`Contacts::raw`]).
+pub(crate) const FLAG: u32 = 1 << 31;
+/// The raw entry of a cell without contacts.
+pub(crate) const EMPTY: u32 = u32::MAX;
 
 /// The contact points of every padded cell (an obstacle cell is its own contact).
 ///
@@ -279,8 +292,8 @@ impl Contacts {
                 c.pass_mask(p, &up, m, true, &mut scratch);
                 let cv = c.ct[p];
                 first[i] = if cv & FLAG == 0 { cv } else { c.pool[(cv & !FLAG) as usize + 1] };
-                done.done(&c, p);
             }
+            done.row(&c, &g.labels, r, w);
             octile_row(&first, r, pwu, g.ph, &mut diagonals[r..r + w], &mut value[r..r + w]);
             done.row_done(&value, r);
         }
@@ -394,6 +407,13 @@ impl Contacts {
             let len = self.pool[o] as usize;
             &self.pool[o + 1..o + 1 + len]
         }
+    }
+
+    /// The raw entries: a cell's contact, or [`FLAG`] and an offset into the pool when it
+    /// has several ([`EMPTY`] when none); for tests that sift whole rows at once.
+    #[inline]
+    pub(crate) fn raw(&self) -> &[u32] {
+        &self.ct
     }
 
     /// The contact of padded cell `p` when it has exactly one.

@@ -29,6 +29,8 @@ struct PairTests<'a> {
     band: Option<(&'a Grid, CoarseRows)>,
     /// Step points are not kept (see [`crate::steps`]).
     steps: Option<(&'a Grid, Steps)>,
+    /// A row's cells that need the tests (reused).
+    need: Vec<bool>,
 }
 
 impl PairTests<'_> {
@@ -49,6 +51,36 @@ impl crate::contact::CellDone for PairTests<'_> {
         }
         if self.labels[p - pw] == 0 && apart(c, p - pw, p, pw) && !self.step(c, &[p - pw, p]) {
             self.south[p - pw] = true;
+        }
+    }
+
+    /// The tests give nothing on a cell with one contact whose west and north neighbours
+    /// (where free) have one contact each, neighbourly with it: nearly every cell. Those
+    /// are sifted out for the whole row at once (without branches, so that it vectorises);
+    /// the rest get [`PairTests::done`], in order.
+    #[inline(always)]
+    fn row(&mut self, c: &Contacts, labels: &[i32], r: usize, w: usize) {
+        let pw = self.pw;
+        let ct = c.raw();
+        let (here, west, north) = (&ct[r..r + w], &ct[r - 1..r - 1 + w], &ct[r - pw..r - pw + w]);
+        let (lh, lw, ln) = (&labels[r..r + w], &labels[r - 1..r - 1 + w], &labels[r - pw..r - pw + w]);
+        let need = &mut self.need[..w];
+        let near = |a: u32, b: u32| {
+            let d = a.wrapping_sub(b) as i32;
+            d == 0 || d == 1 || d == -1 || d == pw as i32 || d == -(pw as i32)
+        };
+        for i in 0..w {
+            let (a, b, n) = (here[i], west[i], north[i]);
+            // Several contacts somewhere (or none, which a free cell never has here).
+            let several = (a | b | n) & crate::contact::FLAG != 0;
+            let apart_w = lw[i] == 0 && !near(a, b);
+            let apart_n = ln[i] == 0 && !near(a, n);
+            need[i] = lh[i] == 0 && (several | apart_w | apart_n);
+        }
+        for i in 0..w {
+            if self.need[i] {
+                self.done(c, r + i);
+            }
         }
     }
 
@@ -162,7 +194,8 @@ impl RidgePoints {
             // The fused 8-connected scans, with the pair tests inlined into their last scan.
             let band = band.then(|| (g, CoarseRows::new(g)));
             let steps = steps.map(|b| (g, Steps::new(b)));
-            let mut t = PairTests { labels: &g.labels, pw, cells: &mut cells, east: &mut east, south: &mut south, band, steps };
+            let need = vec![false; g.w];
+            let mut t = PairTests { labels: &g.labels, pw, cells: &mut cells, east: &mut east, south: &mut south, band, steps, need };
             let (h, c) = Contacts::scans8(g, &mut t);
             let rows = t.band.map(|(_, b)| b);
             return (h, c, cells, RidgePoints { east, south }, rows);

@@ -25,8 +25,8 @@ pub(crate) trait CellDone {
     /// [`CellDone::done`] cell by cell, so that an implementation can sift the row at once).
     #[inline(always)]
     fn row(&mut self, c: &Contacts, labels: &[i32], r: usize, w: usize) {
-        for p in r..r + w {
-            if labels[p] == 0 {
+        for (p, &l) in labels.iter().enumerate().skip(r).take(w) {
+            if l == 0 {
                 self.done(c, p);
             }
         }

@@ -543,12 +543,18 @@ fn parent_masks(value: &[f64], r: usize, w: usize, offs: &[isize; 4], mask: &mut
     let base = lo.min(r);
     let n: [&[f64]; 4] = offs.map(|o| &v[at(o) - base..at(o) - base + w]);
     let here = &v[r - base..r - base + w];
+    // The four bits are added up as floats (each test selects its bit's value or zero),
+    // and only the sum is narrowed to a byte: narrowing each test's lanes apart took four
+    // times the shuffles, which bounded this loop.
+    let bit = |parent: bool, v: f64| if parent { v } else { 0.0 };
     for i in 0..w {
         let thr = here[i] + PARENT_TOL;
-        mask[i] = (n[0][i] + LINK8[0] < thr) as u8
-            | ((n[1][i] + LINK8[1] < thr) as u8) << 1
-            | ((n[2][i] + LINK8[2] < thr) as u8) << 2
-            | ((n[3][i] + LINK8[3] < thr) as u8) << 3;
+        let m = bit(n[0][i] + LINK8[0] < thr, 1.0)
+            + bit(n[1][i] + LINK8[1] < thr, 2.0)
+            + bit(n[2][i] + LINK8[2] < thr, 4.0)
+            + bit(n[3][i] + LINK8[3] < thr, 8.0);
+        // SAFETY: `m` is a whole number from 0 to 15.
+        mask[i] = unsafe { m.to_int_unchecked::<i32>() } as u8;
     }
 }
 

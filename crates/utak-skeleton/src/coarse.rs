@@ -51,9 +51,19 @@ fn remove_body(g: &Grid, st: &mut [u8], bucket: &[u16], table: &[bool; 256]) {
     for j in 0..g.h {
         let r = (j + pad) * pw + pad;
         predicted_masks(st, bucket, r, w, pw, &mut masks);
-        for (i, &m) in masks.iter().enumerate() {
-            if st[r + i] == IN && !table[m as usize] {
-                seeds.push((bucket[r + i], (r + i) as u32));
+        // The seeds are rare: flag them for the whole row without branches (vectorised),
+        // then look for them only in rows that have any.
+        let mut any = false;
+        for (m, &s) in masks.iter_mut().zip(&st[r..r + w]) {
+            let seed = s == IN && !simple(*m);
+            *m = seed as u8;
+            any |= seed;
+        }
+        if any {
+            for (i, &seed) in masks.iter().enumerate() {
+                if seed != 0 {
+                    seeds.push((bucket[r + i], (r + i) as u32));
+                }
             }
         }
     }
@@ -64,10 +74,20 @@ fn remove_body(g: &Grid, st: &mut [u8], bucket: &[u16], table: &[bool; 256]) {
     follow(st, bucket, pw, table, &seeds);
     // Every cell never followed went at its visit.
     for s in st.iter_mut() {
-        if *s & (ANCHOR | FOLLOWED) == 0 {
-            *s &= !IN;
-        }
+        *s &= if *s & (ANCHOR | FOLLOWED) == 0 { !IN } else { !0 };
     }
+}
+
+/// Whether a point with neighbourhood mask `m` is simple ([`crate::ridge::simple_table`])
+/// by Yokoi's connectivity number for 8-connected foreground, which is 1 exactly then: the
+/// number of HV neighbours out, less those also out with the next two neighbours round the
+/// ring. In byte arithmetic, so that a row of masks is tested at once.
+#[inline(always)]
+fn simple(m: u8) -> bool {
+    let out = !m;
+    let run = out & out.rotate_right(1) & out.rotate_right(2);
+    let hv = |x: u8| (x & 1) + (x >> 2 & 1) + (x >> 4 & 1) + (x >> 6 & 1);
+    hv(out) == hv(run) + 1
 }
 
 /// The predicted neighbourhood masks of the cells of the row starting at padded index `r`
@@ -184,4 +204,16 @@ fn visit(
         }
     }
     true
+}
+
+#[cfg(test)]
+mod tests {
+    /// Yokoi's number gives the simple points of the table, for all 256 neighbourhoods.
+    #[test]
+    fn yokoi_number_one_is_simple() {
+        let table = crate::ridge::simple_table();
+        for m in 0..=255u8 {
+            assert_eq!(super::simple(m), table[m as usize], "mask {m:#010b}");
+        }
+    }
 }

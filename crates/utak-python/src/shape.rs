@@ -36,6 +36,8 @@ fn grid<'py, T: numpy::Element>(py: Python<'py>, v: Vec<T>, w: usize, h: usize) 
 pub struct PyScreen {
     screen: Arc<Screen>,
     planner: OnceLock<Result<Planner, String>>,
+    /// The obstacle mask A* searches, made on its first search (not on every one).
+    blocked: OnceLock<Vec<bool>>,
     refine: usize,
 }
 
@@ -182,7 +184,7 @@ impl PyScreen {
                 None => Screen::from_polygons(&objs, win),
             })
             .map_err(err)?;
-        Ok(PyScreen { screen: Arc::new(screen), planner: OnceLock::new(), refine })
+        Ok(PyScreen { screen: Arc::new(screen), planner: OnceLock::new(), blocked: OnceLock::new(), refine })
     }
     /// (W, H) in cells.
     #[getter]
@@ -273,8 +275,8 @@ impl PyScreen {
             scr.cell_of(P2::new(p.0, p.1)).ok_or_else(|| PyValueError::new_err(format!("{what} ({}, {}) is outside the window", p.0, p.1)))
         };
         let (s, g) = (cell(start, "start")?, cell(goal, "goal")?);
-        let blocked = scr.blocked();
-        let r = py.detach(|| astar::search(&blocked, scr.width(), scr.height(), s, g, h, record));
+        let blocked = self.blocked.get_or_init(|| scr.blocked());
+        let r = py.detach(|| astar::search(blocked, scr.width(), scr.height(), s, g, h, record));
         let to_arr = |c: &[(usize, usize)]| {
             let flat: Vec<i64> = c.iter().flat_map(|&(i, j)| [i as i64, j as i64]).collect();
             PyArray1::from_vec(py, flat).reshape([c.len(), 2])

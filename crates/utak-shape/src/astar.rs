@@ -6,9 +6,49 @@
 //! two obstacle cells that touch at a corner there is no passage on the screen (the same rule
 //! as SHAPE's own search, so the two compare on one network). Ties in `f` go to the node
 //! with the larger `g`, then the lower index: deterministic.
+//!
+//! As a baseline it is meant to be a fair one: a search touches only the cells it reaches.
+//! Its per-cell arrays are kept between searches on the same thread and stamped with the
+//! search they belong to (no fill of the whole screen per query, no fresh pages), as a
+//! planner answering many queries on one map would keep them.
 
+use std::cell::RefCell;
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
+
+/// Per-cell state kept between searches: `g` and the step it came by are valid where
+/// `seen` holds the current search's stamp; a cell is closed where `closed` does.
+#[derive(Default)]
+struct Scratch {
+    stamp: u32,
+    seen: Vec<u32>,
+    closed: Vec<u32>,
+    g: Vec<f64>,
+    from: Vec<u8>,
+}
+
+impl Scratch {
+    /// Ready for a search over `n` cells: a new stamp (arrays grown or, when the stamps
+    /// wrap, cleared).
+    fn begin(&mut self, n: usize) -> u32 {
+        if self.seen.len() < n {
+            // Zeroed afresh rather than grown: the allocator's zero pages are only mapped
+            // where a search writes, so a first search costs what it reaches, not the screen.
+            *self = Scratch { stamp: 0, seen: vec![0; n], closed: vec![0; n], g: vec![0.0; n], from: vec![0; n] };
+        }
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.seen.fill(0);
+            self.closed.fill(0);
+            self.stamp = 1;
+        }
+        self.stamp
+    }
+}
+
+thread_local! {
+    static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
+}
 
 /// The heuristic `h`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -69,20 +109,45 @@ pub fn search(blocked: &[bool], w: usize, h: usize, start: (usize, usize), goal:
             Heuristic::Octile => dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy),
         }
     };
-    let mut g = vec![f64::INFINITY; n];
-    let mut from = vec![u8::MAX; n];
-    let mut closed = vec![false; n];
+    SCRATCH.with(|sc| {
+        let mut sc = sc.borrow_mut();
+        let now = sc.begin(n);
+        let Scratch { seen, closed, g, from, .. } = &mut *sc;
+        run(free, hfun, w, start, goal, record, now, seen, closed, g, from, &mut out);
+    });
+    out
+}
+
+/// The search itself, on the scratch arrays of stamp `now`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn run(
+    free: impl Fn(i64, i64) -> bool,
+    hfun: impl Fn(usize, usize) -> f64,
+    w: usize,
+    start: (usize, usize),
+    goal: (usize, usize),
+    record: bool,
+    now: u32,
+    seen: &mut [u32],
+    closed: &mut [u32],
+    g: &mut [f64],
+    from: &mut [u8],
+    out: &mut AStar,
+) {
+    let g_of = |g: &[f64], seen: &[u32], m: usize| if seen[m] == now { g[m] } else { f64::INFINITY };
     let mut open = BinaryHeap::new();
     let s = start.1 * w + start.0;
     g[s] = 0.0;
+    seen[s] = now;
     open.push(Reverse((hfun(start.0, start.1).to_bits(), Reverse(0f64.to_bits()), s as u32)));
     let t = goal.1 * w + goal.0;
     while let Some(Reverse((_, _, c))) = open.pop() {
         let c = c as usize;
-        if closed[c] {
+        if closed[c] == now {
             continue;
         }
-        closed[c] = true;
+        closed[c] = now;
         out.expanded += 1;
         let (i, j) = ((c % w) as i64, (c / w) as i64);
         if record {
@@ -98,15 +163,16 @@ pub fn search(blocked: &[bool], w: usize, h: usize, start: (usize, usize), goal:
             }
             let m = b as usize * w + a as usize;
             let ng = g[c] + len;
-            if !closed[m] && ng < g[m] {
+            if closed[m] != now && ng < g_of(g, seen, m) {
                 g[m] = ng;
+                seen[m] = now;
                 from[m] = k as u8;
                 let f = ng + hfun(a as usize, b as usize);
                 open.push(Reverse((f.to_bits(), Reverse(ng.to_bits()), m as u32)));
             }
         }
     }
-    if closed[t] {
+    if closed[t] == now {
         let mut cells = vec![goal];
         let mut c = t;
         while c != s {
@@ -119,5 +185,4 @@ pub fn search(blocked: &[bool], w: usize, h: usize, start: (usize, usize), goal:
         out.length = g[t];
         out.cells = Some(cells);
     }
-    out
 }

@@ -78,3 +78,29 @@ fn bucket_phenomenon_expands_the_whole_bucket() {
     assert!(r.expanded > inside / 2, "expanded {} of a bucket of {inside}", r.expanded);
     assert!(r.expanded > 5 * cells, "expanded {} for a path of {cells}", r.expanded);
 }
+
+/// The search's arrays are kept between searches on a thread: searches on screens of
+/// different sizes, one after another (a small one after a large one sees the large one's
+/// stale cells), each give Dijkstra's length and the same answer as a first search would.
+#[test]
+fn searches_one_after_another_on_screens_of_any_size_forget_the_ones_before() {
+    let sizes = [60.0, 20.0, 45.0, 20.0, 60.0];
+    let mut first = Vec::new();
+    for round in 0..2 {
+        for (k, &size) in sizes.iter().enumerate() {
+            let scr = screen(&clutter(k as u64, 8, size), size, 1.0);
+            let (w, h) = (scr.width(), scr.height());
+            let blocked = scr.blocked();
+            let mut rng = Rng(k as u64 + 100);
+            let s = scr.cell_of(free_point(&mut rng, &scr, size, 1.5)).unwrap();
+            let t = scr.cell_of(free_point(&mut rng, &scr, size, 1.5)).unwrap();
+            let r = search(&blocked, w, h, s, t, Heuristic::Octile, true);
+            assert!((r.length - dijkstra(&blocked, w, h, s, t)).abs() < 1e-9, "screen {k}, round {round}");
+            if round == 0 {
+                first.push(r);
+            } else {
+                assert_eq!(r, first[k], "screen {k}: the same search gives the same answer");
+            }
+        }
+    }
+}

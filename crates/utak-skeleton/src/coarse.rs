@@ -17,8 +17,8 @@
 //! cell's visit sees each neighbour as the full pass would: a followed one as followed so
 //! far, any other as predicted (gone when earlier in key, there when later). The cells kept
 //! are then exactly those of the full pass, bit for bit (pinned to it on thousands of
-//! images in the tests), and on the benchmark room about one free cell in a hundred is
-//! followed.
+//! images in the tests). On the benchmark room of axis-aligned walls no cell needs
+//! following; on SHAPE's 1024² screen of slanted polygons about one free cell in thirty.
 use crate::grid::Grid;
 use crate::ridge::{ANCHOR, DONE, IN, QUEUED};
 use std::cmp::Reverse;

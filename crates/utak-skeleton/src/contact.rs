@@ -410,7 +410,7 @@ impl Contacts {
     }
 
     /// The raw entries: a cell's contact, or [`FLAG`] and an offset into the pool when it
-    /// has several ([`EMPTY`] when none); for tests that sift whole rows at once.
+    /// has several ([`EMPTY`] when none); for the ridge tests that sift whole rows at once.
     #[inline]
     pub(crate) fn raw(&self) -> &[u32] {
         &self.ct

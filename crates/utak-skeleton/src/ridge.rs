@@ -20,8 +20,8 @@
 //! ridge cells and both cells of every constructed point), then on the half-grid built over
 //! the band of cells that remains ([`HalfGrid::thin`]). Each pass removes only simple points,
 //! so the guarantee holds for the two together. The coarse pass follows in order only the
-//! cells where the order can matter (the crate-private `coarse` module): elsewhere each cell is removed at
-//! its turn, as a grassfire from the obstacles would.
+//! cells where the order can matter (the crate-private `coarse` module): elsewhere each
+//! cell is removed at its turn, as a grassfire from the obstacles would.
 use crate::contact::Contacts;
 use crate::grid::Grid;
 use crate::skel1::Heights;
@@ -181,8 +181,8 @@ pub(crate) fn coarse_state(
 }
 
 /// The first stage of the coarse pass, a row at a time: each free cell's state (in the set,
-/// an anchor or not) and bucket (`floor(4 * height)`). A row can be done as soon as its heights, its ridge cells and the
-/// constructed points on its four sides are final, so the fused 8-connected scans do it
+/// an anchor or not) and bucket (`floor(4 * height)`). A row can be done as soon as its
+/// heights, its ridge cells and the constructed points on its four sides are final, so the fused 8-connected scans do it
 /// one row behind their last scan, on rows still in cache ([`CoarseRows::finish`] then
 /// removes the cells).
 pub(crate) struct CoarseRows {

@@ -182,9 +182,9 @@ pub(crate) fn coarse_state(
 
 /// The first stage of the coarse pass, a row at a time: each free cell's state (in the set,
 /// an anchor or not) and bucket (`floor(4 * height)`). A row can be done as soon as its
-/// heights, its ridge cells and the constructed points on its four sides are final, so the fused 8-connected scans do it
-/// one row behind their last scan, on rows still in cache ([`CoarseRows::finish`] then
-/// removes the cells).
+/// heights, its ridge cells and the constructed points on its four sides are final, so the
+/// fused 8-connected scans do it one row behind their last scan, on rows still in cache
+/// ([`CoarseRows::finish`] then removes the cells).
 pub(crate) struct CoarseRows {
     st: Vec<u8>,
     bucket: Vec<u16>,

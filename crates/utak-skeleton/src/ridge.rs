@@ -332,9 +332,9 @@ impl HalfGrid {
         HalfGrid { w, h, state: crate::pool::take(w * h, 0u8), cells: None }
     }
 
-    /// Mark free points and anchors: `keep` are the cells taken as free (the free cells, or
-    /// what [`coarse`] kept of them), `cells` the ridge cells, `pts` the constructed ridge
-    /// points (if any).
+    /// Mark free points and anchors on a half-grid just made (it only sets bits): `keep`
+    /// are the cells taken as free (the free cells, or what [`coarse`] kept of them),
+    /// `cells` the ridge cells, `pts` the constructed ridge points (if any).
     pub fn mark(&mut self, g: &Grid, keep: &[bool], cells: &[bool], pts: Option<&RidgePoints>) {
         self.cells = None;
         for p in interior(g) {
@@ -374,20 +374,15 @@ impl HalfGrid {
     fn mark_cell(&mut self, g: &Grid, p: usize, f: impl Fn(usize) -> bool, cells: &[bool], pts: Option<&RidgePoints>) {
         let pw = g.pw;
         let base = (2 * (p / pw)) * self.w + 2 * (p % pw);
-        if f(p) {
-            self.state[base] = IN | if cells[p] { ANCHOR } else { 0 };
-        }
-        if f(p) && f(p + 1) {
-            let a = pts.is_some_and(|r| r.east[p]);
-            self.state[base + 1] = IN | if a { ANCHOR } else { 0 };
-        }
-        if f(p) && f(p + pw) {
-            let a = pts.is_some_and(|r| r.south[p]);
-            self.state[base + self.w] = IN | if a { ANCHOR } else { 0 };
-        }
-        if (f(p) && f(p + pw + 1)) || (f(p + 1) && f(p + pw)) {
-            self.state[base + self.w + 1] = IN;
-        }
+        // Without branches (which of the four points are in varies from cell to cell along
+        // the band): each point's bits are or-ed in, nothing where it is out.
+        let (here, east, south) = (f(p), f(p + 1), f(p + pw));
+        let (e, s) = pts.map_or((false, false), |r| (r.east[p], r.south[p]));
+        let bits = |inside: bool, anchor: bool| (inside as u8) * (IN | ((anchor as u8) * ANCHOR));
+        self.state[base] |= bits(here, cells[p]);
+        self.state[base + 1] |= bits(here & east, e);
+        self.state[base + self.w] |= bits(here & south, s);
+        self.state[base + self.w + 1] |= bits((here & f(p + pw + 1)) | (east & south), false);
     }
 
 
@@ -542,7 +537,19 @@ impl HalfGrid {
             return;
         }
         self.state[x] = s | DONE;
-        let m = self.mask(x);
+        let nb = self.neighbours(x);
+        // From the same loads: the neighbourhood mask, and which neighbours would need a
+        // second look if `x` goes (in the set, looked at, not queued; anchors only in the
+        // second phase). The second is nearly always empty, so its loop below is one
+        // well-predicted branch, where a loop over the neighbours in the set ran a varying
+        // number of times.
+        let (mut m, mut again) = (0u8, 0u8);
+        let skip = if phase2 { 0 } else { ANCHOR };
+        for (k, &y) in nb.iter().enumerate() {
+            let t = self.state[y];
+            m |= (t & IN) << k;
+            again |= ((t & (IN | DONE | QUEUED | skip) == IN | DONE) as u8) << k;
+        }
         if !table[m as usize] {
             return;
         }
@@ -550,18 +557,11 @@ impl HalfGrid {
             return;
         }
         self.state[x] &= !IN;
-        // Only neighbours in the set can need a second look: skip the rest at once.
-        let nb = self.neighbours(x);
-        let mut rest = m;
-        while rest != 0 {
-            let y = nb[rest.trailing_zeros() as usize];
-            rest &= rest - 1;
-            let t = self.state[y];
-            let eligible = phase2 || t & ANCHOR == 0;
-            if t & (DONE | QUEUED) == DONE && eligible {
-                self.state[y] = t | QUEUED;
-                queue.push(y as u32);
-            }
+        while again != 0 {
+            let y = nb[again.trailing_zeros() as usize];
+            again &= again - 1;
+            self.state[y] |= QUEUED;
+            queue.push(y as u32);
         }
     }
 
@@ -581,7 +581,10 @@ impl HalfGrid {
         // The points of a cell row lie on two half-grid rows: the upper row's (the cell and
         // its east midpoint) for every cell of the row, then the lower row's.
         let pw = self.w.div_ceil(2); // the half-grid is 2 pw - 1 wide
-        let mut out = Vec::new();
+        // Every point looked at is written to the next free slot, which only advances when
+        // the point is in (without a branch: which points are in varies along the band).
+        let mut out = vec![0u32; 4 * list.len()];
+        let mut n = 0;
         let mut k = 0;
         while k < list.len() {
             let py = list[k] as usize / pw;
@@ -590,14 +593,14 @@ impl HalfGrid {
                 for &p in &list[k..end] {
                     let x = 2 * py * self.w + 2 * (p as usize % pw) + below;
                     for y in [x, x + 1] {
-                        if self.state[y] & IN != 0 {
-                            out.push(y as u32);
-                        }
+                        out[n] = y as u32;
+                        n += (self.state[y] & IN) as usize;
                     }
                 }
             }
             k = end;
         }
+        out.truncate(n);
         out
     }
 

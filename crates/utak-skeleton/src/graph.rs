@@ -109,6 +109,16 @@ impl SkeletalGraph {
         }
         let w = hg.w as u32;
         let has = |y: u32| hg.state[y as usize] & IN != 0;
+        // Most crests join two lone points half a cell apart, along or across: their two
+        // lengths are the library's `hypot` of those offsets, computed once here (the same
+        // function on the same arguments, so the same floats; a call each was 2% of the job
+        // on small images). Junction sets' centroids take the call.
+        let (along, across) = (0.5f64.hypot(0.0), 0.5f64.hypot(0.5));
+        let length = |dx: f64, dy: f64| match (dx.abs(), dy.abs()) {
+            (0.5, 0.0) | (0.0, 0.5) => along,
+            (0.5, 0.5) => across,
+            _ => dx.hypot(dy),
+        };
         let mut below = Ahead::new(&set);
         for (i, &x) in set.iter().enumerate() {
             let mut link = |j: usize| {
@@ -116,7 +126,7 @@ impl SkeletalGraph {
                 if a != b {
                     let (pa, pb) = (gr.pos[a as usize], gr.pos[b as usize]);
                     gr.edges.push([a, b]);
-                    gr.length.push((pa[0] - pb[0]).hypot(pa[1] - pb[1]));
+                    gr.length.push(length(pa[0] - pb[0], pa[1] - pb[1]));
                 }
             };
             if set.get(i + 1) == Some(&(x + 1)) {
@@ -244,5 +254,27 @@ impl SkeletalGraph {
     /// ```
     pub fn cycles(&self) -> usize {
         self.edges.len() + self.components() - self.len()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// Every crest's length is `hypot` of its ends' offsets, bit for bit (most are taken
+    /// from two values computed once).
+    #[test]
+    fn crest_lengths_are_hypot_of_the_offsets() {
+        let mut crests = 0;
+        for seed in 0..400 {
+            let (img, w, h) = crate::reference::image(seed);
+            let sk = crate::Skeleton::compute_labels(&img, w, h, crate::Options::default()).unwrap();
+            let gr = &sk.graph;
+            for (e, &[a, b]) in gr.edges.iter().enumerate() {
+                let (pa, pb) = (gr.pos[a as usize], gr.pos[b as usize]);
+                let want = (pa[0] - pb[0]).hypot(pa[1] - pb[1]);
+                assert_eq!(gr.length[e].to_bits(), want.to_bits(), "seed {seed}, crest {e}");
+                crests += 1;
+            }
+        }
+        assert!(crests > 10_000, "only {crests} crests");
     }
 }

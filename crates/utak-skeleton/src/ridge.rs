@@ -56,9 +56,35 @@ pub struct HalfGrid {
     pub h: usize,
     /// State bits per point ([`IN`], [`ANCHOR`], ...).
     pub state: Vec<u8>,
-    /// The padded cells that can carry points of the set, ascending, when known (see
+    /// The padded cells that can carry points of the set, by rows, when known (see
     /// [`HalfGrid::mark_band`]); thinning only takes points out, so it stays true.
-    cells: Option<Vec<u32>>,
+    cells: Option<Rows>,
+}
+
+/// Padded cells by rows: those of row `y` are `cells[start[y]..start[y + 1]]`, ascending.
+#[derive(Clone, Debug, Default)]
+struct Rows {
+    cells: Vec<u32>,
+    start: Vec<u32>,
+}
+
+impl Rows {
+    /// Every cell off the padding's outer ring (those whose points [`HalfGrid::mark`] sets).
+    fn interior(g: &Grid) -> Rows {
+        let mut r = Rows { cells: Vec::new(), start: vec![0] };
+        for py in 0..g.ph {
+            if py >= 1 && py + 1 < g.ph {
+                r.cells.extend((1..g.pw - 1).map(|px| (py * g.pw + px) as u32));
+            }
+            r.start.push(r.cells.len() as u32);
+        }
+        r
+    }
+
+    /// The rows with their cells: `(y, cells)`.
+    fn iter(&self) -> impl Iterator<Item = (usize, &[u32])> + '_ {
+        self.start.windows(2).enumerate().map(|(y, s)| (y, &self.cells[s[0] as usize..s[1] as usize]))
+    }
 }
 
 /// Whether a point with this neighbourhood mask is simple for 8-connected foreground and
@@ -261,12 +287,6 @@ fn prefetch_rows(st: &[u8], p: usize, pw: usize) {
     }
 }
 
-/// The padded cells off the outer ring of the padding, ascending (those whose points
-/// [`HalfGrid::mark`] sets).
-fn interior(g: &Grid) -> impl Iterator<Item = usize> + '_ {
-    (1..g.ph - 1).flat_map(move |py| (1..g.pw - 1).map(move |px| py * g.pw + px))
-}
-
 /// The indices of the bytes of `s` with a bit of `bit` set, ascending; read eight bytes at
 /// a time, skipping empty words (the sets looked for are sparse).
 fn set_bytes(s: &[u8], bit: u8) -> impl Iterator<Item = usize> + '_ {
@@ -337,8 +357,10 @@ impl HalfGrid {
     /// `cells` the ridge cells, `pts` the constructed ridge points (if any).
     pub fn mark(&mut self, g: &Grid, keep: &[bool], cells: &[bool], pts: Option<&RidgePoints>) {
         self.cells = None;
-        for p in interior(g) {
-            self.mark_cell(g, p, |p| keep[p], cells, pts);
+        for (py, row) in Rows::interior(g).iter() {
+            for &p in row {
+                self.mark_cell(g, p as usize, py, |p| keep[p], cells, pts);
+            }
         }
     }
 
@@ -351,29 +373,35 @@ impl HalfGrid {
     /// skip the rest of the half-grid too (the band is a tenth of the image or less).
     pub(crate) fn mark_band(&mut self, g: &Grid, band: &[u8], cells: &[bool], pts: Option<&RidgePoints>) {
         let f = |p: usize| band[p] & IN != 0;
-        let mut list = Vec::new();
-        for q in set_bytes(band, IN) {
-            let (px, py) = (q % g.pw, q / g.pw);
-            if px < 1 || px + 1 >= g.pw || py < 1 || py + 1 >= g.ph {
-                continue;
+        let pw = g.pw;
+        let mut rows = Rows { cells: Vec::new(), start: vec![0] };
+        for py in 0..g.ph {
+            // Kept cells are free image cells, at least PAD from the array's edges, so
+            // their west neighbours are off its outer ring too.
+            for px in set_bytes(&band[py * pw..(py + 1) * pw], IN) {
+                debug_assert!(px >= crate::grid::PAD && py >= crate::grid::PAD);
+                let q = py * pw + px;
+                if !f(q - 1) {
+                    rows.cells.push(q as u32 - 1);
+                }
+                rows.cells.push(q as u32);
             }
-            if px > 1 && !f(q - 1) {
-                list.push(q as u32 - 1);
+            rows.start.push(rows.cells.len() as u32);
+        }
+        for (py, row) in rows.iter() {
+            for &p in row {
+                self.mark_cell(g, p as usize, py, f, cells, pts);
             }
-            list.push(q as u32);
         }
-        for &p in &list {
-            self.mark_cell(g, p as usize, f, cells, pts);
-        }
-        self.cells = Some(list);
+        self.cells = Some(rows);
     }
 
     /// The points at, east of, south of and south-east of padded cell `p` (see
     /// [`HalfGrid::mark`]).
     #[inline(always)]
-    fn mark_cell(&mut self, g: &Grid, p: usize, f: impl Fn(usize) -> bool, cells: &[bool], pts: Option<&RidgePoints>) {
+    fn mark_cell(&mut self, g: &Grid, p: usize, py: usize, f: impl Fn(usize) -> bool, cells: &[bool], pts: Option<&RidgePoints>) {
         let pw = g.pw;
-        let base = (2 * (p / pw)) * self.w + 2 * (p % pw);
+        let base = 2 * py * self.w + 2 * (p - py * pw);
         // Without branches (which of the four points are in varies from cell to cell along
         // the band): each point's bits are or-ed in, nothing where it is out.
         let (here, east, south) = (f(p), f(p + 1), f(p + pw));
@@ -456,35 +484,26 @@ impl HalfGrid {
     #[allow(clippy::type_complexity)]
     fn keyed_points(&self, g: &Grid, h: &Heights) -> (Vec<(u16, u32)>, Vec<(u16, u32)>) {
         match &self.cells {
-            Some(list) => self.keyed_points_of(g, h, list.iter().map(|&p| p as usize)),
-            None => self.keyed_points_of(g, h, interior(g)),
+            Some(rows) => self.keyed_points_of(g, h, rows),
+            None => self.keyed_points_of(g, h, &Rows::interior(g)),
         }
     }
 
-    /// [`HalfGrid::keyed_points`] of the points of `cells` (ascending padded cells; the
-    /// points of the others must be out).
+    /// [`HalfGrid::keyed_points`] of the points of `rows`' cells (the points of the others
+    /// must be out).
     #[allow(clippy::type_complexity)]
-    fn keyed_points_of(
-        &self,
-        g: &Grid,
-        h: &Heights,
-        cells: impl Iterator<Item = usize>,
-    ) -> (Vec<(u16, u32)>, Vec<(u16, u32)>) {
+    fn keyed_points_of(&self, g: &Grid, h: &Heights, rows: &Rows) -> (Vec<(u16, u32)>, Vec<(u16, u32)>) {
         let (mut points, mut anchors) = (Vec::new(), Vec::new());
         // The points of the half-grid row below the cells' row, appended after it.
         let (mut points_below, mut anchors_below) = (Vec::new(), Vec::new());
         let v = &h.value;
         let q = |k: f64| k.min(u16::MAX as f64) as u16;
-        let mut row = usize::MAX;
-        for p in cells {
-            let (px, py) = (p % g.pw, p / g.pw);
-            if py != row {
-                points.append(&mut points_below);
-                anchors.append(&mut anchors_below);
-                row = py;
-            }
-            {
-                let x = 2 * py * self.w + 2 * px;
+        for (py, row) in rows.iter() {
+            points.append(&mut points_below);
+            anchors.append(&mut anchors_below);
+            for &p in row {
+                let p = p as usize;
+                let x = 2 * py * self.w + 2 * (p - py * g.pw);
                 // Only a kept cell has points of the band at or right/below it.
                 if self.state[x] & IN == 0
                     && self.state[x + 1] & IN == 0
@@ -575,7 +594,7 @@ impl HalfGrid {
     /// assert_eq!(hg.points_in(), vec![17]);
     /// ```
     pub fn points_in(&self) -> Vec<u32> {
-        let Some(list) = &self.cells else {
+        let Some(rows) = &self.cells else {
             return set_bytes(&self.state, IN).map(|x| x as u32).collect();
         };
         // The points of a cell row lie on two half-grid rows: the upper row's (the cell and
@@ -583,22 +602,18 @@ impl HalfGrid {
         let pw = self.w.div_ceil(2); // the half-grid is 2 pw - 1 wide
         // Every point looked at is written to the next free slot, which only advances when
         // the point is in (without a branch: which points are in varies along the band).
-        let mut out = vec![0u32; 4 * list.len()];
+        let mut out = vec![0u32; 4 * rows.cells.len()];
         let mut n = 0;
-        let mut k = 0;
-        while k < list.len() {
-            let py = list[k] as usize / pw;
-            let end = k + list[k..].iter().take_while(|&&p| p as usize / pw == py).count();
+        for (py, row) in rows.iter() {
             for below in [0, self.w] {
-                for &p in &list[k..end] {
-                    let x = 2 * py * self.w + 2 * (p as usize % pw) + below;
+                for &p in row {
+                    let x = 2 * py * self.w + 2 * (p as usize - py * pw) + below;
                     for y in [x, x + 1] {
                         out[n] = y as u32;
                         n += (self.state[y] & IN) as usize;
                     }
                 }
             }
-            k = end;
         }
         out.truncate(n);
         out

@@ -3,7 +3,7 @@
 //! Polygonal objects lie on a TABLE of unit squares. Each has Cartesian representations
 //! ([`body`]) and a digital representation ([`digital`]): the squares it covers. UTAK, a point
 //! robot, slides, grasps, pushes and turns objects ([`actions`]); every motion halts `epsilon`
-//! before its first contact, computed exactly ([`contact`], [`sweep`]).
+//! before its first contact, computed exactly ([`contact`], and the crate-private `sweep`).
 //!
 //! ```
 //! use utak_tabletop::{world::WorldSpec, geom::P2, Config, Tabletop, Response};

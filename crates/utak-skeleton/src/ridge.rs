@@ -417,18 +417,22 @@ impl HalfGrid {
     /// The neighbourhood mask of point `x` (bit `k` set when neighbour [`RING`]`[k]` is in).
     #[inline]
     pub fn mask(&self, x: usize) -> u8 {
-        let w = self.w;
-        assert!(x > w && x + w + 1 < self.state.len(), "point {x} has no full neighbourhood");
-        // SAFETY: all eight neighbours lie between x - w - 1 and x + w + 1 (asserted).
-        let s = |y: usize| unsafe { *self.state.get_unchecked(y) } & IN;
-        s(x + 1)
-            | s(x + 1 - w) << 1
-            | s(x - w) << 2
-            | s(x - 1 - w) << 3
-            | s(x - 1) << 4
-            | s(x - 1 + w) << 5
-            | s(x + w) << 6
-            | s(x + 1 + w) << 7
+        self.look(x, false).0
+    }
+
+    /// From the same loads: the neighbourhood mask of point `x`, and which neighbours would
+    /// need a second look if `x` went (in the set, looked at, not queued; anchors only in
+    /// thinning's second phase).
+    #[inline]
+    fn look(&self, x: usize, phase2: bool) -> (u8, u8) {
+        let (mut m, mut again) = (0u8, 0u8);
+        let skip = if phase2 { 0 } else { ANCHOR };
+        for (k, &y) in self.neighbours(x).iter().enumerate() {
+            let t = self.state[y];
+            m |= (t & IN) << k;
+            again |= ((t & (IN | DONE | QUEUED | skip) == IN | DONE) as u8) << k;
+        }
+        (m, again)
     }
 
     #[inline]
@@ -556,19 +560,11 @@ impl HalfGrid {
             return;
         }
         self.state[x] = s | DONE;
-        let nb = self.neighbours(x);
-        // From the same loads: the neighbourhood mask, and which neighbours would need a
-        // second look if `x` goes (in the set, looked at, not queued; anchors only in the
-        // second phase). The second is nearly always empty, so its loop below is one
+        // The second-look mask is nearly always empty, so its loop below is one
         // well-predicted branch, where a loop over the neighbours in the set ran a varying
         // number of times.
-        let (mut m, mut again) = (0u8, 0u8);
-        let skip = if phase2 { 0 } else { ANCHOR };
-        for (k, &y) in nb.iter().enumerate() {
-            let t = self.state[y];
-            m |= (t & IN) << k;
-            again |= ((t & (IN | DONE | QUEUED | skip) == IN | DONE) as u8) << k;
-        }
+        let (m, mut again) = self.look(x, phase2);
+        let nb = self.neighbours(x);
         if !table[m as usize] {
             return;
         }

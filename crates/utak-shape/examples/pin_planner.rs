@@ -1,5 +1,5 @@
 //! A fingerprint of the planner on the benchmark room at four resolutions (its cell mask,
-//! pathgraph and the routes of one query), for checking that a speed change keeps the
+//! pathgraph, the routes of one query and of 100 seeded random ones), for checking that a speed change keeps the
 //! planner's output bit for bit: run it before and after and compare the lines.
 mod common;
 use std::hash::{Hash, Hasher};
@@ -24,6 +24,25 @@ fn main() {
         for x in &r {
             (x.length.to_bits(), &x.word, &x.cells).hash(&mut hs);
         }
-        println!("res {res}: {} cells, {} vertices, hash {:x}", p.skeletal_cells(), p.pathgraph.vertex.len(), hs.finish());
+        // Random queries (as in `timing`), each route's tightened points bit for bit.
+        let mut qh = std::collections::hash_map::DefaultHasher::new();
+        let mut seed = 7u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            4.0 + 1016.0 * ((seed >> 11) as f64 / (1u64 << 53) as f64)
+        };
+        let mut asked = 0;
+        while asked < 100 {
+            let (a, b) = (P2::new(rnd(), rnd()), P2::new(rnd(), rnd()));
+            if p.screen.cartesian.distance(a) < 3.0 || p.screen.cartesian.distance(b) < 3.0 {
+                continue;
+            }
+            asked += 1;
+            for x in p.find(&Query::new(a, b).k(3).describe(false)).unwrap_or_default() {
+                (x.length.to_bits(), &x.word, &x.cells, x.clearance.to_bits()).hash(&mut qh);
+                x.points.iter().for_each(|q| (q.x.to_bits(), q.y.to_bits()).hash(&mut qh));
+            }
+        }
+        println!("res {res}: {} cells, {} vertices, hash {:x}, queries {:x}", p.skeletal_cells(), p.pathgraph.vertex.len(), hs.finish(), qh.finish());
     }
 }

@@ -137,6 +137,11 @@ impl FeatureMap {
     pub fn dist(&self, idx: usize) -> f64 {
         (self.sqd[idx] as f64).sqrt()
     }
+    /// A lower bound on the distance from the cell's centre to any obstacle cell's square, in
+    /// cells: the centre distance less one half-diagonal.
+    pub fn centre_clearance(&self, idx: usize) -> f64 {
+        (self.dist(idx) - std::f64::consts::FRAC_1_SQRT_2).max(0.0)
+    }
     /// A lower bound on the distance from any point of the cell to any obstacle cell's
     /// square, in cells: the centre distance less two half-diagonals.
     pub fn cell_clearance(&self, idx: usize) -> f64 {

@@ -183,7 +183,8 @@ fn reproject(scr: &Screen, b: (usize, usize, usize, usize), centre: (f64, f64), 
             let fb = ((cb.0 - bi0) * factor + factor / 2, (cb.1 - bj0) * factor + factor / 2);
             let r = search(&blocked, fine.width(), fine.height(), fa, fb, Heuristic::Octile, false);
             let Some(cells) = r.cells else { continue };
-            let points: Vec<P2> = cells.iter().map(|&(i, j)| fine.centre(i as i64, j as i64)).collect();
+            let centre = fine.centre_fn();
+            let points: Vec<P2> = cells.iter().map(|&(i, j)| centre(i as i64, j as i64)).collect();
             let clearance = cells.iter().map(|&(i, j)| fm.cell_clearance(j * fine.width() + i)).fold(f64::INFINITY, f64::min) * fine.window.cell_size();
             out.push(Passage { objects: objects.to_vec(), from: ca, to: cb, points, length: r.length * fine.window.cell_size(), clearance });
         }

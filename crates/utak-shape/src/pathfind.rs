@@ -490,7 +490,11 @@ impl Planner {
                 None => runs.last_mut().unwrap().push(at(c)),
             }
         }
-        let corners = |xy: &[(i64, i64)], pts: &mut Vec<P2>| {
+        // Each point laid with its cell (`usize::MAX` for the start, the goal and passages'
+        // points), whose clearance is the radius of a disc round its centre known to be free
+        // (for the exact tightening's first straightening).
+        let centre = scr.centre_fn();
+        let corners = |xy: &[(i64, i64)], pts: &mut Vec<P2>, of: &mut Vec<usize>| {
             for (k, &(i, j)) in xy.iter().enumerate() {
                 // Keep only the corners of the cell chain.
                 if k > 0 && k + 1 < xy.len() {
@@ -499,13 +503,14 @@ impl Planner {
                         continue;
                     }
                 }
-                pts.push(scr.centre(i, j));
+                pts.push(centre(i, j));
+                of.push(scr.index(i as usize, j as usize));
             }
         };
         let lay = |runs: &[Vec<(i64, i64)>]| {
-            let mut pts = vec![q.start];
+            let (mut pts, mut of) = (vec![q.start], vec![usize::MAX]);
             for (k, run) in runs.iter().enumerate() {
-                corners(run, &mut pts);
+                corners(run, &mut pts, &mut of);
                 if let Some(&(p, fwd)) = splices.get(k) {
                     let fine = &self.passages[p].points;
                     if fwd {
@@ -513,25 +518,30 @@ impl Planner {
                     } else {
                         pts.extend(fine.iter().rev().copied());
                     }
+                    of.resize(pts.len(), usize::MAX);
                 }
             }
             pts.push(q.goal);
-            pts
+            of.push(usize::MAX);
+            (pts, of)
         };
-        let laid = lay(&runs);
+        let (laid, of) = lay(&runs);
+        let cs = scr.window.cell_size();
+        let free = |s: usize| if of[s] == usize::MAX { 0.0 } else { self.features.centre_clearance(of[s]) * cs * (1.0 - 1e-9) };
         let cell_ok = |i: i64, j: i64| scr.free_at(i, j) && self.fits(scr.index(i as usize, j as usize), q.radius);
         let points = match (q.tighten, q.radius > 0.0) {
             (Tighten::None, _) => laid.clone(),
-            (Tighten::Exact, false) => rope::tighten_exact(&laid, &scr.cartesian),
+            (Tighten::Exact, false) => rope::tighten_exact(&rope::straighten_in_discs(&laid, free), &scr.cartesian),
             _ => {
                 let cross = |a: (i64, i64), b: (i64, i64)| self.cuts.crossing((a.0 as usize, a.1 as usize), (b.0 as usize, b.1 as usize));
-                lay(&runs.iter().map(|r| rope::taut_thesis(r, &cell_ok, &cross)).collect::<Vec<_>>())
+                lay(&runs.iter().map(|r| rope::taut_thesis(r, &cell_ok, &cross)).collect::<Vec<_>>()).0
             }
         };
         let xy: Vec<(i64, i64)> = runs.concat();
         // Euclidean, like `clearance` and the Python `Screen.quench`: the skeleton's own height
         // is the 8-connected network's, which overestimates a diagonal gap.
-        let width = xy.iter().map(|&(i, j)| self.features.dist(scr.index(i as usize, j as usize))).fold(f64::INFINITY, f64::min) * scr.window.cell_size();
+        let nearest = xy.iter().map(|&(i, j)| self.features.sqd[scr.index(i as usize, j as usize)]).min();
+        let width = nearest.map_or(f64::INFINITY, |d| (d as f64).sqrt()) * cs;
         let mut word = Vec::new();
         let holes = self.cuts.holes.len() as i32;
         for (k, run) in runs.iter().enumerate() {
@@ -591,7 +601,8 @@ impl Planner {
         let scr = &self.screen;
         let xy: Vec<(i64, i64)> = r.cells.iter().map(|&(i, j)| (i as i64, j as i64)).collect();
         let sides = self.sides(&xy);
-        let centres: Vec<P2> = xy.iter().map(|&(i, j)| scr.centre(i, j)).collect();
+        let centre = scr.centre_fn();
+        let centres: Vec<P2> = xy.iter().map(|&(i, j)| centre(i, j)).collect();
         describe::describe(&sides, &centres, &r.points, 3, 1.0)
     }
 

@@ -96,6 +96,42 @@ pub fn tighten_exact(points: &[P2], obs: &Obstacles) -> Vec<P2> {
     p
 }
 
+/// Straighten a polyline within free discs: each run of points that lies in the disc of
+/// radius `radius(s)` round the run's first point `points[s]` (a disc known to hold no
+/// material, such as a cell's clearance on the screen) becomes one segment. The disc is
+/// convex and free, so the run and its chord wind the same way round every obstacle: the
+/// result has the input's homotopy class, and [`tighten_exact`] pulls both onto the same
+/// taut string, the shorter input in fewer bends. A radius of 0 (or less) says nothing is
+/// known round that point; `radius` is asked only at the runs' first points.
+///
+/// ```
+/// use utak_shape::{rope::straighten_in_discs, P2};
+/// let stairs: Vec<P2> = (0..9).map(|k| P2::new(((k + 1) / 2) as f64, (k / 2) as f64)).collect();
+/// // Nothing within 3 of the first point, nothing known round the others.
+/// let out = straighten_in_discs(&stairs, |s| if s == 0 { 3.0 } else { 0.0 });
+/// assert_eq!(out, vec![stairs[0], stairs[4], stairs[5], stairs[6], stairs[7], stairs[8]]);
+/// ```
+pub fn straighten_in_discs(points: &[P2], radius: impl Fn(usize) -> f64) -> Vec<P2> {
+    let n = points.len();
+    let mut out = Vec::with_capacity(n.min(64));
+    let Some(&first) = points.first() else { return out };
+    out.push(first);
+    let mut s = 0;
+    while s + 1 < n {
+        let (c, r) = (points[s], radius(s));
+        let inside = |q: P2| r > 0.0 && (q - c).dot(q - c) < r * r;
+        let mut e = s + 1;
+        if inside(points[e]) {
+            while e + 1 < n && inside(points[e + 1]) {
+                e += 1;
+            }
+        }
+        out.push(points[e]);
+        s = e;
+    }
+    out
+}
+
 /// The bend `a b c` replaced by its taut chain (without `a` and `c`), or `None` if `b` is
 /// already taut.
 fn relax_bend(a: P2, b: P2, c: P2, obs: &Obstacles) -> Option<Vec<P2>> {

@@ -69,8 +69,19 @@ impl Window {
     }
     /// World point of screen coordinates (in cells).
     pub fn to_world(&self, s: P2) -> P2 {
-        let (ex, ey) = self.axes();
-        self.origin + (ex * s.x + ey * s.y) * (1.0 / self.resolution)
+        self.to_world_fn()(s)
+    }
+    /// [`Window::to_world`] for many points: the axes' sine and cosine taken once.
+    ///
+    /// ```
+    /// use utak_shape::{screen::Window, P2};
+    /// let w = Window::new(P2::new(1.0, 2.0), 8.0, 4.0, 0.3, 2.0);
+    /// let f = w.to_world_fn();
+    /// assert_eq!(f(P2::new(3.0, 5.0)), w.to_world(P2::new(3.0, 5.0)));
+    /// ```
+    pub fn to_world_fn(&self) -> impl Fn(P2) -> P2 + Copy {
+        let ((ex, ey), origin, resolution) = (self.axes(), self.origin, self.resolution);
+        move |s: P2| origin + (ex * s.x + ey * s.y) * (1.0 / resolution)
     }
     /// World corners of the window, counter-clockwise from the origin.
     pub fn corners(&self) -> [P2; 4] {
@@ -246,7 +257,12 @@ impl Screen {
     }
     /// World position of a cell's centre.
     pub fn centre(&self, i: i64, j: i64) -> P2 {
-        self.window.to_world(P2::new(i as f64 + 0.5, j as f64 + 0.5))
+        self.centre_fn()(i, j)
+    }
+    /// [`Screen::centre`] for many cells (the window's axes computed once).
+    pub fn centre_fn(&self) -> impl Fn(i64, i64) -> P2 + Copy {
+        let to_world = self.window.to_world_fn();
+        move |i, j| to_world(P2::new(i as f64 + 0.5, j as f64 + 0.5))
     }
     /// The cell containing a world point (half-open cells), if it is on the screen.
     pub fn cell_of(&self, p: P2) -> Option<(usize, usize)> {

@@ -112,8 +112,9 @@ pub fn shortest_distance(a: &[P2], b: &[P2], resolution: f64) -> Result<Gap> {
         edges.iter().copied().filter(|&(p, q)| cells.iter().any(|&c| point_segment_distance(c, p, q) <= reach)).collect()
     };
     let keep: Vec<_> = pairs.iter().filter(|p| p.0 <= least + 2.0).collect();
-    let ca: Vec<P2> = keep.iter().map(|p| scr.centre(p.1 .0, p.1 .1)).collect();
-    let cb: Vec<P2> = keep.iter().map(|p| scr.centre(p.2 .0, p.2 .1)).collect();
+    let centre = scr.centre_fn();
+    let ca: Vec<P2> = keep.iter().map(|p| centre(p.1 .0, p.1 .1)).collect();
+    let cb: Vec<P2> = keep.iter().map(|p| centre(p.2 .0, p.2 .1)).collect();
     let (na, nb) = (near(&ea, &ca), near(&eb, &cb));
     let (na, nb) = (if na.is_empty() { ea.clone() } else { na }, if nb.is_empty() { eb.clone() } else { nb });
     let mut best = (f64::INFINITY, P2::default(), P2::default());

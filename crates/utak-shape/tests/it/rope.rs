@@ -68,3 +68,63 @@ fn zigzag_corridors_tighten_onto_their_corners() {
     assert!(r.points.contains(&P2::new(10.0, 30.0)) && r.points.contains(&P2::new(18.0, 10.0)), "{:?}", r.points);
     assert_eq!(r.steps.iter().filter(|s| matches!(s, utak_shape::describe::Step::Turn { .. })).count(), r.points.len() - 2);
 }
+
+/// The exact tightening first straightens the laid rope inside free discs (each cell's
+/// clearance round its centre); that changes nothing it ends with. On cluttered rooms seen
+/// through turned windows at several resolutions, every route's taut string is, point for
+/// point, the tightening of its whole laid rope.
+#[test]
+fn straightening_in_free_discs_first_ends_on_the_same_taut_string() {
+    use utak_shape::screen::{Screen, Window};
+    let mut routes = 0;
+    for seed in 0..8u64 {
+        let size = 50.0;
+        let objs = clutter(seed, 12, size);
+        let (turn, res): (f64, f64) = ([0.0, 0.3, -0.7, 1.1][seed as usize % 4], [1.0, 2.0, 0.7][seed as usize % 3]);
+        // A window round the room's centre, turned, a little larger than the room.
+        let c = P2::new(size / 2.0, size / 2.0);
+        let e = P2::new(turn.cos(), -turn.sin()) * (0.55 * size);
+        let n = P2::new(turn.sin(), turn.cos()) * (0.55 * size);
+        let win = Window::new(c - e - n, 1.1 * size, 1.1 * size, turn, res);
+        let scr = Screen::from_polygons(&objs, win).unwrap();
+        let planner = Planner::new(scr.clone()).unwrap();
+        let mut rng = Rng(seed + 77);
+        for _ in 0..4 {
+            let (s, g) = (free_point(&mut rng, &scr, size, 1.0), free_point(&mut rng, &scr, size, 1.0));
+            for r in planner.find(&Query::new(s, g).k(3).describe(false)).unwrap() {
+                assert_eq!(r.points, tighten_exact(&r.laid, &scr.cartesian), "seed {seed}");
+                routes += 1;
+            }
+        }
+    }
+    assert!(routes >= 60, "only {routes} routes");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+    /// Straightened inside discs that hold no material (radius: the Cartesian distance to
+    /// the nearest obstacle), a free slack path stays free and tightens as before.
+    #[test]
+    fn straightening_inside_free_discs_keeps_paths_free_and_their_class(seed in 0u64..10_000) {
+        use utak_shape::rope::straighten_in_discs;
+        let objs = clutter(seed, 6, 40.0);
+        let scr = screen(&objs, 40.0, 1.0);
+        let mut rng = Rng(seed);
+        // A free random walk of short steps.
+        let mut p = vec![free_point(&mut rng, &scr, 40.0, 0.5)];
+        while p.len() < 60 {
+            let last = *p.last().unwrap();
+            let q = last + P2::new(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0));
+            if scr.cartesian.distance(q) > 0.1 && scr.cartesian.segment_free(last, q) {
+                p.push(q);
+            }
+        }
+        let straight = straighten_in_discs(&p, |s| scr.cartesian.distance(p[s]));
+        prop_assert!(straight.len() < p.len());
+        prop_assert_eq!((straight[0], *straight.last().unwrap()), (p[0], *p.last().unwrap()));
+        for w in straight.windows(2) {
+            prop_assert!(scr.cartesian.segment_free(w[0], w[1]));
+        }
+        prop_assert_eq!(tighten_exact(&straight, &scr.cartesian), tighten_exact(&p, &scr.cartesian));
+    }
+}

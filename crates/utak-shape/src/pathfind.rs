@@ -139,6 +139,15 @@ impl Route {
 }
 
 
+/// A candidate route laid and tightened ([`Planner::draft`]), not yet measured.
+struct Draft {
+    runs: Vec<Vec<(i64, i64)>>,
+    splices: Vec<(usize, bool)>,
+    laid: Vec<P2>,
+    points: Vec<P2>,
+    length: f64,
+}
+
 const STEPS: [(i64, i64); 8] = [(0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -1), (-1, 0), (-1, 1)];
 
 /// A screen prepared for path-finding: its skeleton, holes and search graph, built once.
@@ -360,15 +369,17 @@ impl Planner {
         }
         let want = if q.candidates == 0 { q.k + 3 } else { q.candidates.max(q.k) };
         let paths = self.pathgraph.search(&self.screen, &self.cuts, sn, gn, want, r, &clear, 2 * want + 2, &self.extras);
-        let mut routes = Vec::new();
-        for mid in paths {
-            let mut cells: Vec<usize> = sc.clone();
-            cells.extend(mid.into_iter().skip(1));
-            cells.extend(gc.iter().rev().skip(1));
-            routes.push(self.route(cells, q)?);
-        }
-        routes.sort_by(|a, b| a.length.total_cmp(&b.length));
-        routes.truncate(q.k);
+        // Every candidate is tightened to rank it; only the `k` kept are measured.
+        let mut drafts: Vec<Draft> = paths
+            .iter()
+            .map(|mid| {
+                let n = sc.len() + mid.len() + gc.len();
+                self.draft(sc.iter().chain(mid.iter().skip(1)).chain(gc.iter().rev().skip(1)).copied(), n, q)
+            })
+            .collect();
+        drafts.sort_by(|a, b| a.length.total_cmp(&b.length));
+        drafts.truncate(q.k);
+        let mut routes: Vec<Route> = drafts.into_iter().map(|d| self.complete(d)).collect();
         for r in &mut routes {
             self.finish(r, q.describe);
         }
@@ -469,15 +480,15 @@ impl Planner {
         None
     }
 
-    /// Assemble, tighten and describe a route from its cells.
-    fn route(&self, cells: Vec<usize>, q: &Query) -> Result<Route> {
+    /// Lay and tighten a route from its cells (about `n` of them).
+    fn draft(&self, cells: impl Iterator<Item = usize>, n: usize, q: &Query) -> Draft {
         let scr = &self.screen;
         let w = scr.width();
         // Runs of screen cells, split where a passage's fine path is spliced in.
-        let mut runs: Vec<Vec<(i64, i64)>> = vec![vec![]];
+        let mut runs: Vec<Vec<(i64, i64)>> = vec![Vec::with_capacity(n)];
         let mut splices: Vec<(usize, bool)> = Vec::new();
         let at = |c: usize| ((c % w) as i64, (c / w) as i64);
-        for &c in &cells {
+        for c in cells {
             match crate::pathgraph::marker(c) {
                 Some((p, fwd)) => {
                     // Down the climb to the passage, the fine path, up the climb beyond it.
@@ -537,6 +548,15 @@ impl Planner {
                 lay(&runs.iter().map(|r| rope::taut_thesis(r, &cell_ok, &cross)).collect::<Vec<_>>()).0
             }
         };
+        let length = rope::length(&points);
+        Draft { runs, splices, laid, points, length }
+    }
+
+    /// A drafted route's cells, width and homotopy word.
+    fn complete(&self, d: Draft) -> Route {
+        let Draft { runs, splices, laid, points, length } = d;
+        let scr = &self.screen;
+        let cs = scr.window.cell_size();
         let xy: Vec<(i64, i64)> = runs.concat();
         // Euclidean, like `clearance` and the Python `Screen.quench`: the skeleton's own height
         // is the 8-connected network's, which overestimates a diagonal gap.
@@ -561,17 +581,17 @@ impl Planner {
                 }
             }
         }
-        Ok(Route {
+        Route {
             cells: xy.iter().map(|&(i, j)| (i as usize, j as usize)).collect(),
             skeletal_length: rope::length(&laid),
             laid,
-            length: rope::length(&points),
+            length,
             points,
             clearance: f64::NAN,
             width,
             word,
             steps: Vec::new(),
-        })
+        }
     }
 
     /// Measure a route that is kept (its clearance) and describe it when asked.

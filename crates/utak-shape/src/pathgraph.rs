@@ -600,14 +600,22 @@ impl PathGraph {
                 self.vertex[v as usize] as usize
             }
         };
+        // Vertices: the graph's, S, T, then two a passage.
+        let nv = n as usize + 2 + 2 * extra.len();
         let (tx, ty) = ((t % w) as f64, (t / w) as f64);
-        let h = |v: u32| {
-            let c = cell_of(v);
-            ((c % w) as f64 - tx).hypot((c / w) as f64 - ty)
+        // The heuristic, each vertex's worked out once (NaN: not yet).
+        let mut to_goal = vec![f64::NAN; nv];
+        let mut h = |v: u32| {
+            let x = &mut to_goal[v as usize];
+            if x.is_nan() {
+                let c = cell_of(v);
+                *x = ((c % w) as f64 - tx).hypot((c / w) as f64 - ty);
+            }
+            *x
         };
-        let mut virt_at: HashMap<u32, Vec<usize>> = HashMap::default();
+        let mut virt_at: Vec<Vec<usize>> = vec![Vec::new(); nv];
         for (e, vv) in virt.iter().enumerate() {
-            virt_at.entry(vv.0).or_default().push(e);
+            virt_at[vv.0 as usize].push(e);
         }
         // Labels: (vertex, word, g, previous label, edge used: chain*2+dir or virtual).
         #[derive(Clone, Copy)]
@@ -618,9 +626,10 @@ impl PathGraph {
         }
         let mut words = Words::new();
         let mut labels: Vec<(u32, u32, f64, u32, Via)> = vec![(sv, Words::EMPTY, 0.0, u32::MAX, Via::Start)];
-        let mut count: HashMap<u32, usize> = HashMap::default();
-        let mut settled: HashSet<(u32, u32)> = HashSet::default();
-        let mut best: HashMap<(u32, u32), f64> = HashMap::default();
+        // Labels settled at each vertex; for each (vertex, word) the least `g` queued and
+        // whether it is settled.
+        let mut count = vec![0usize; nv];
+        let mut state: HashMap<(u32, u32), (f64, bool)> = HashMap::default();
         let mut heap = BinaryHeap::new();
         heap.push(Reverse((h(sv).to_bits(), 0u32)));
         let mut found = Vec::new();
@@ -636,11 +645,15 @@ impl PathGraph {
         };
         while let Some(Reverse((_, li))) = heap.pop() {
             let (v, wd, g, _, _) = labels[li as usize];
-            if settled.contains(&(v, wd)) || count.get(&v).copied().unwrap_or(0) >= cap {
+            if count[v as usize] >= cap {
                 continue;
             }
-            settled.insert((v, wd));
-            *count.entry(v).or_insert(0) += 1;
+            let st = state.entry((v, wd)).or_insert((f64::INFINITY, false));
+            if st.1 {
+                continue;
+            }
+            st.1 = true;
+            count[v as usize] += 1;
             if v == tv {
                 if simple(&labels, li) {
                     found.push(li);
@@ -665,15 +678,15 @@ impl PathGraph {
                         nw = words.push(nw, x);
                     }
                 }
-                let key = (to, nw);
-                if settled.contains(&key) || count.get(&to).copied().unwrap_or(0) >= cap {
+                if count[to as usize] >= cap {
                     return;
                 }
                 let ng = g + len;
-                if best.get(&key).is_some_and(|&b| b <= ng) {
+                let st = state.entry((to, nw)).or_insert((f64::INFINITY, false));
+                if st.1 || st.0 <= ng {
                     return;
                 }
-                best.insert(key, ng);
+                st.0 = ng;
                 labels.push((to, nw, ng, li, via));
                 heap.push(Reverse(((ng + h(to)).to_bits(), (labels.len() - 1) as u32)));
             };
@@ -687,11 +700,9 @@ impl PathGraph {
                     relax(to, ch.len, ch.clear, &ch.word, !fwd, Via::Chain(c, fwd), &mut labels, &mut heap);
                 }
             }
-            if let Some(es) = virt_at.get(&v) {
-                for &e in es {
-                    let vv = &virt[e];
-                    relax(vv.1, vv.3, vv.4, &vv.5, false, Via::Virt(e), &mut labels, &mut heap);
-                }
+            for &e in &virt_at[v as usize] {
+                let vv = &virt[e];
+                relax(vv.1, vv.3, vv.4, &vv.5, false, Via::Virt(e), &mut labels, &mut heap);
             }
         }
         found

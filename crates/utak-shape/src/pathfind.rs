@@ -226,7 +226,7 @@ impl Planner {
         let t0 = std::time::Instant::now();
         let lap = |what: &str| {
             if timing {
-                eprintln!("planner: {what} at {:.3}s", t0.elapsed().as_secs_f64());
+                eprintln!("planner: {what} at {:.2} ms", 1e3 * t0.elapsed().as_secs_f64());
             }
         };
         let mut on = skel.skeletal_mask();
@@ -487,7 +487,9 @@ impl Planner {
         // Runs of screen cells, split where a passage's fine path is spliced in.
         let mut runs: Vec<Vec<(i64, i64)>> = vec![Vec::with_capacity(n)];
         let mut splices: Vec<(usize, bool)> = Vec::new();
-        let at = |c: usize| ((c % w) as i64, (c / w) as i64);
+        // Screen cells number below 2^32 (`screen::MAX_CELLS`): 32-bit divisions are quicker.
+        let w32 = w as u32;
+        let at = |c: usize| ((c as u32 % w32) as i64, (c as u32 / w32) as i64);
         for c in cells {
             match crate::pathgraph::marker(c) {
                 Some((p, fwd)) => {
@@ -519,7 +521,9 @@ impl Planner {
             }
         };
         let lay = |runs: &[Vec<(i64, i64)>]| {
-            let (mut pts, mut of) = (vec![q.start], vec![usize::MAX]);
+            let (mut pts, mut of) = (Vec::with_capacity(n / 2), Vec::with_capacity(n / 2));
+            pts.push(q.start);
+            of.push(usize::MAX);
             for (k, run) in runs.iter().enumerate() {
                 corners(run, &mut pts, &mut of);
                 if let Some(&(p, fwd)) = splices.get(k) {
@@ -686,8 +690,8 @@ impl Planner {
 
 /// Free cells reachable from `from` by allowed steps, as a closure over neighbours.
 fn neighbours(scr: &Screen, c: usize, mut f: impl FnMut(usize)) {
-    let w = scr.width();
-    let (i, j) = ((c % w) as i64, (c / w) as i64);
+    let (i, j) = scr.coords(c);
+    let (i, j) = (i as i64, j as i64);
     for (di, dj) in STEPS {
         if !scr.free_at(i + di, j + dj) {
             continue;
@@ -759,7 +763,7 @@ fn fill_false_holes(scr: &Screen, on: &mut [bool]) {
 /// corner, or a piece of ridge past a gap). The largest piece of each free region finds no
 /// larger one and stays as it is; the search then covers that region once.
 fn bridge(scr: &Screen, on: &mut [bool]) {
-    if one_piece(scr, &crate::cellindex::CellIndex::new(on)) {
+    if one_piece(scr, on) {
         return;
     }
     // Maps over the mask's cells and the cells searched, not arrays over the screen: on a
@@ -829,9 +833,10 @@ fn bridge(scr: &Screen, on: &mut [bool]) {
     }
 }
 
-/// Whether the indexed cells are one piece by the search's steps (a screen's skeleton
-/// nearly always is: then [`bridge`] has nothing to do, and finds that without maps).
-fn one_piece(scr: &Screen, ix: &crate::cellindex::CellIndex) -> bool {
+/// Whether the mask's cells are one piece by the search's steps (a screen's skeleton nearly
+/// always is: then [`bridge`] has nothing to do, and finds that without maps).
+fn one_piece(scr: &Screen, on: &[bool]) -> bool {
+    let ix = crate::cellindex::CellIndex::new(on);
     let cells = ix.cells();
     if cells.is_empty() {
         return true;
@@ -840,19 +845,12 @@ fn one_piece(scr: &Screen, ix: &crate::cellindex::CellIndex) -> bool {
     let mut stack = vec![0u32];
     seen[0] = true;
     let mut reached = 1;
-    let (w, h) = (scr.width() as i64, scr.height() as i64);
+    let mut nb = Vec::new();
     while let Some(k) = stack.pop() {
-        let c = cells[k as usize] as i64;
-        let (i, j) = (c % w, c / w);
-        for (di, dj) in STEPS {
-            let (x, y) = (i + di, j + dj);
-            if x < 0 || y < 0 || x >= w || y >= h {
-                continue;
-            }
-            // The mask first (a bit), the screen only for a diagonal's sides: the mask's cells
-            // are free (the planner's are).
-            let Some(n) = ix.index((y * w + x) as usize) else { continue };
-            if !seen[n as usize] && (di == 0 || dj == 0 || scr.free_at(x, j) || scr.free_at(i, y)) {
+        crate::pathgraph::neighbours(scr, on, cells[k as usize] as usize, &mut nb);
+        for &m in &nb {
+            let n = ix.index(m).expect("a neighbour on the mask is numbered");
+            if !seen[n as usize] {
                 seen[n as usize] = true;
                 reached += 1;
                 stack.push(n);
@@ -911,9 +909,9 @@ mod tests {
             on[scr.index(i, 7)] = true; // and another along row 7
         }
         let before = on.clone();
-        assert!(!one_piece(&scr, &crate::cellindex::CellIndex::new(&on)));
+        assert!(!one_piece(&scr, &on));
         bridge(&scr, &mut on);
-        assert!(one_piece(&scr, &crate::cellindex::CellIndex::new(&on)));
+        assert!(one_piece(&scr, &on));
         assert!((0..on.len()).all(|c| !before[c] || on[c]), "bridging only adds cells");
         assert!((0..on.len()).all(|c| !on[c] || scr.is_free(c)), "over free cells");
         let mut again = on.clone();
@@ -932,10 +930,10 @@ mod tests {
         on[scr.index(3, 5)] = true;
         on[scr.index(4, 6)] = true;
         assert!(!scr.is_free(scr.index(4, 5)) && !scr.is_free(scr.index(3, 6)));
-        assert!(!one_piece(&scr, &crate::cellindex::CellIndex::new(&on)));
+        assert!(!one_piece(&scr, &on));
         on[scr.index(4, 6)] = false;
         on[scr.index(4, 4)] = true; // (3, 5)-(4, 4): side cell (3, 4) is free
-        assert!(one_piece(&scr, &crate::cellindex::CellIndex::new(&on)));
+        assert!(one_piece(&scr, &on));
     }
 
     #[test]

@@ -127,10 +127,21 @@ pub enum Place {
 /// The mask cells one search step from mask cell `c` (a diagonal step needs a free cell
 /// beside it). The mask's cells are free, so only the sides of a diagonal are looked up on
 /// the screen.
-fn neighbours(scr: &Screen, on: &[bool], c: usize, out: &mut Vec<usize>) {
+pub(crate) fn neighbours(scr: &Screen, on: &[bool], c: usize, out: &mut Vec<usize>) {
     out.clear();
     let (w, h) = (scr.width() as i64, scr.height() as i64);
-    let (i, j) = (c as i64 % w, c as i64 / w);
+    let (i, j) = scr.coords(c);
+    let (i, j) = (i as i64, j as i64);
+    if i > 0 && j > 0 && i + 1 < w && j + 1 < h {
+        // Away from the screen's edge: the same steps by offsets, without bounds tests.
+        for (di, dj) in STEPS {
+            let m = (c as i64 + dj * w + di) as usize;
+            if on[m] && (di == 0 || dj == 0 || scr.is_free((c as i64 + di) as usize) || scr.is_free((c as i64 + dj * w) as usize)) {
+                out.push(m);
+            }
+        }
+        return;
+    }
     for (di, dj) in STEPS {
         let (x, y) = (i + di, j + dj);
         if x < 0 || y < 0 || x >= w || y >= h {
@@ -144,8 +155,8 @@ fn neighbours(scr: &Screen, on: &[bool], c: usize, out: &mut Vec<usize>) {
 }
 
 fn crossing_len(scr: &Screen, a: usize, b: usize) -> f64 {
-    let w = scr.width();
-    if a % w != b % w && a / w != b / w {
+    let ((ai, aj), (bi, bj)) = (scr.coords(a), scr.coords(b));
+    if ai != bi && aj != bj {
         std::f64::consts::SQRT_2
     } else {
         1.0
@@ -153,7 +164,7 @@ fn crossing_len(scr: &Screen, a: usize, b: usize) -> f64 {
 }
 
 /// The cells set in a mask, ascending. A skeletal mask is nearly all `false`, so it is read
-/// eight cells at a time and empty words are skipped.
+/// eight cells at a time.
 ///
 /// ```
 /// let mut on = vec![false; 100];
@@ -162,14 +173,17 @@ fn crossing_len(scr: &Screen, a: usize, b: usize) -> f64 {
 /// assert_eq!(utak_shape::pathgraph::cells_on(&on), vec![3, 97]);
 /// ```
 pub fn cells_on(on: &[bool]) -> Vec<usize> {
+    // SAFETY: a `bool` is one byte holding 0 or 1, so the mask reads as bytes.
+    let bytes: &[u8] = unsafe { std::slice::from_raw_parts(on.as_ptr().cast::<u8>(), on.len()) };
     let mut out = Vec::new();
-    let chunks = on.chunks_exact(8);
+    let chunks = bytes.chunks_exact(8);
     let tail = on.len() - chunks.remainder().len();
     for (k, c) in chunks.enumerate() {
-        // `bool` is one byte, 0 or 1: a word is zero when its eight cells are all off.
-        let word = u64::from_le_bytes(std::array::from_fn(|i| c[i] as u8));
-        if word != 0 {
-            out.extend((0..8).filter(|&i| c[i]).map(|i| 8 * k + i));
+        // Eight cells in a word, each byte 0 or 1: its set bits are the cells on.
+        let mut word = u64::from_le_bytes(c.try_into().expect("eight bytes"));
+        while word != 0 {
+            out.push(8 * k + word.trailing_zeros() as usize / 8);
+            word &= word - 1;
         }
     }
     out.extend((tail..on.len()).filter(|&c| on[c]));
@@ -194,7 +208,7 @@ pub fn thin(scr: &Screen, on: &mut [bool]) {
     let (wi, one) = (w as isize, 1isize);
     let offsets = [one, wi + 1, wi, wi - 1, -1, -wi - 1, -wi, -wi + 1];
     let ring_of = |on: &[bool], c: usize| -> u8 {
-        let (i, j) = (c % w, c / w);
+        let (i, j) = scr.coords(c);
         let mut m = 0u8;
         if i > 0 && j > 0 && i + 1 < w && j + 1 < h {
             for (k, &d) in offsets.iter().enumerate() {
@@ -210,6 +224,12 @@ pub fn thin(scr: &Screen, on: &mut [bool]) {
         m
     };
     let table = &REMOVABLE;
+    // The cells removed in each of the last four peels. A cell whose neighbourhood none of
+    // them touched answers a side's test as it did the last time that side was peeled (not
+    // removable, or it would be gone), so after the first round only their neighbours are
+    // tested again, in ascending order as before: the same cells go.
+    let mut recent: std::collections::VecDeque<Vec<usize>> = std::collections::VecDeque::new();
+    let mut first = true;
     loop {
         let mut removed = false;
         for side in [2usize, 6, 0, 4] {
@@ -217,19 +237,39 @@ pub fn thin(scr: &Screen, on: &mut [bool]) {
                 let m = ring_of(on, c);
                 m & (1 << side) == 0 && table[m as usize]
             };
+            if !first {
+                cells.clear();
+                for &c in recent.iter().flatten() {
+                    let (i, j) = scr.coords(c);
+                    for (di, dj) in ring {
+                        let (x, y) = (i as i64 + di, j as i64 + dj);
+                        if x >= 0 && y >= 0 && (x as usize) < w && (y as usize) < h && on[y as usize * w + x as usize] {
+                            cells.push(y as usize * w + x as usize);
+                        }
+                    }
+                }
+                cells.sort_unstable();
+                cells.dedup();
+            }
             let gone: Vec<usize> = cells.iter().copied().filter(|&c| on[c] && removable(on, c)).collect();
             // Remove one by one, re-checking, so that two cells of a two-wide band do not both go.
+            let mut out = Vec::new();
             for c in gone {
                 if removable(on, c) {
                     on[c] = false;
-                    removed = true;
+                    out.push(c);
                 }
             }
+            removed |= !out.is_empty();
+            recent.push_back(out);
+            if recent.len() > 4 {
+                recent.pop_front();
+            }
         }
+        first = false;
         if !removed {
             break;
         }
-        cells.retain(|&c| on[c]);
     }
 }
 
@@ -274,8 +314,7 @@ impl PathGraph {
         pg.at = vec![Vec::new(); pg.vertex.len()];
         let mut visited: CellMap<()> = CellMap::new(index.clone());
         let letter = |a: usize, b: usize| {
-            let w = scr.width();
-            cuts.crossing((a % w, a / w), (b % w, b / w))
+            cuts.crossing(scr.coords(a), scr.coords(b))
         };
         let push_word = |word: &mut Vec<i32>, x: Option<i32>| {
             if let Some(x) = x {
@@ -495,7 +534,7 @@ impl PathGraph {
             let mut word = Vec::new();
             for p in cells.windows(2) {
                 let (a, b) = (p[0] as usize, p[1] as usize);
-                if let Some(x) = cuts.crossing((a % w, a / w), (b % w, b / w)) {
+                if let Some(x) = cuts.crossing(scr.coords(a), scr.coords(b)) {
                     if word.last() == Some(&-x) {
                         word.pop();
                     } else {

@@ -223,6 +223,20 @@ impl Screen {
     pub fn index(&self, i: usize, j: usize) -> usize {
         j * self.window.cols + i
     }
+    /// Column and row of cell `idx` (`idx = j * width + i`), by 32-bit divisions: a screen
+    /// has at most [`MAX_CELLS`] cells, and the per-cell steps of planning divide often.
+    ///
+    /// ```
+    /// use utak_shape::screen::{Screen, Window};
+    /// let scr = Screen::from_polygons(&[], Window::bounds(0.0, 0.0, 7.0, 3.0, 1.0)).unwrap();
+    /// assert_eq!(scr.coords(scr.index(5, 2)), (5, 2));
+    /// ```
+    #[inline]
+    pub fn coords(&self, idx: usize) -> (usize, usize) {
+        let (c, w) = (idx as u32, self.width() as u32);
+        debug_assert!(idx < 1 << 32 && w > 0);
+        ((c % w) as usize, (c / w) as usize)
+    }
     /// Whether a cell carries no object.
     pub fn is_free(&self, idx: usize) -> bool {
         self.cells[idx] == 0

@@ -48,6 +48,69 @@ fn components(scr: &Screen, inside: &dyn Fn(usize) -> bool, eight: bool, outside
     n + (outside_in && !touched_outside) as usize
 }
 
+/// The thinning as first written: every peel tests every cell left (the library retests only
+/// the neighbours of cells just removed), by Yokoi's 8-connectivity number worked out here.
+fn thin_every_cell(scr: &Screen, on: &mut [bool]) {
+    let (w, h) = (scr.width() as i64, scr.height() as i64);
+    for (c, o) in on.iter_mut().enumerate() {
+        *o &= scr.is_free(c);
+    }
+    let ring = [(1i64, 0i64), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1)];
+    let removable = |on: &[bool], c: usize, side: usize| {
+        let (i, j) = (c as i64 % w, c as i64 / w);
+        let nb: Vec<bool> = ring
+            .iter()
+            .map(|&(di, dj)| {
+                let (x, y) = (i + di, j + dj);
+                x >= 0 && y >= 0 && x < w && y < h && on[(y * w + x) as usize]
+            })
+            .collect();
+        let off = |k: usize| !nb[k % 8];
+        let yokoi: i32 = (0..4).map(|q| off(2 * q) as i32 - (off(2 * q) && off(2 * q + 1) && off(2 * q + 2)) as i32).sum();
+        !nb[side] && yokoi == 1 && nb.iter().filter(|&&b| b).count() > 1
+    };
+    loop {
+        let mut removed = false;
+        for side in [2usize, 6, 0, 4] {
+            let gone: Vec<usize> = (0..on.len()).filter(|&c| on[c] && removable(on, c, side)).collect();
+            for c in gone {
+                if removable(on, c, side) {
+                    on[c] = false;
+                    removed = true;
+                }
+            }
+        }
+        if !removed {
+            break;
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(120))]
+    /// Thick masks (bands and blobs of free cells that take several rounds) thin to the very
+    /// cells that peeling every cell each time leaves.
+    #[test]
+    fn thinning_retests_only_what_changed_and_removes_the_same_cells(seed in 0u64..1_000_000, blobs in 1usize..9) {
+        let size = 32.0;
+        let scr = screen(&clutter(seed, 4, size), size, 1.0);
+        let n = scr.width() * scr.height();
+        let mut rng = Rng(seed ^ 0x51ed_270b);
+        let mut on = vec![false; n];
+        for _ in 0..blobs {
+            let (ci, cj, r) = (rng.range(0.0, size), rng.range(0.0, size), rng.range(1.0, 9.0));
+            for (c, o) in on.iter_mut().enumerate() {
+                let (i, j) = ((c % scr.width()) as f64 + 0.5, (c / scr.width()) as f64 + 0.5);
+                *o |= (i - ci).hypot(j - cj) <= r;
+            }
+        }
+        let mut plain = on.clone();
+        thin_every_cell(&scr, &mut plain);
+        thin(&scr, &mut on);
+        prop_assert_eq!(on, plain);
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(120))]
     #[test]

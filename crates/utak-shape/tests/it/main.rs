@@ -1,6 +1,7 @@
 //! Integration tests of SHAPE, one binary (STYLE: one link step).
 mod astar;
 mod common;
+mod distance;
 mod homotopy;
 mod passage;
 mod others;

@@ -43,58 +43,66 @@ impl FeatureMap {
     fn build(blocked: &[bool], w: usize, h: usize, framed: bool) -> FeatureMap {
         assert_eq!(blocked.len(), w * h, "mask must hold w * h cells");
         let (pw, ph) = (w + 2, h + 2);
-        let obst = |x: usize, y: usize| {
-            if x == 0 || y == 0 || x == pw - 1 || y == ph - 1 {
-                framed
+        // Column pass: nearest obstacle row in the same column, by two sweeps, a row at a
+        // time (the frame's rows and columns are obstacle when framed). Without a frame a
+        // column may hold no obstacle: its sentinel rows lie far outside, so the parabolas
+        // they give never win where a real contact exists.
+        const FAR: u32 = 1 << 20;
+        let obstacle_row = |y: usize, out: &mut [bool]| {
+            if y == 0 || y == ph - 1 {
+                out.fill(framed);
             } else {
-                blocked[(y - 1) * w + (x - 1)]
+                out[0] = framed;
+                out[pw - 1] = framed;
+                out[1..pw - 1].copy_from_slice(&blocked[(y - 1) * w..y * w]);
             }
         };
-        // Column pass: nearest obstacle row in the same column, by two sweeps.
-        // Without a frame a column may hold no obstacle: its sentinel rows lie far outside,
-        // so the parabolas they give never win where a real contact exists.
-        const FAR: u32 = 1 << 20;
+        let mut obst = vec![false; pw];
         let mut near = vec![0u32; pw * ph];
         let mut last = vec![if framed { 0 } else { FAR }; pw];
-        for y in 0..ph {
-            for x in 0..pw {
-                if obst(x, y) {
-                    last[x] = y as u32;
+        for (y, row) in near.chunks_exact_mut(pw).enumerate() {
+            obstacle_row(y, &mut obst);
+            for ((n, l), &o) in row.iter_mut().zip(last.iter_mut()).zip(&obst) {
+                if o {
+                    *l = y as u32;
                 }
-                near[y * pw + x] = last[x];
+                *n = *l;
             }
         }
         let mut next = vec![if framed { (ph - 1) as u32 } else { 3 * FAR }; pw];
-        for y in (0..ph).rev() {
-            for x in 0..pw {
-                if obst(x, y) {
-                    next[x] = y as u32;
+        for (y, row) in near.chunks_exact_mut(pw).enumerate().rev() {
+            obstacle_row(y, &mut obst);
+            for ((n, x), &o) in row.iter_mut().zip(next.iter_mut()).zip(&obst) {
+                if o {
+                    *x = y as u32;
                 }
-                let up = near[y * pw + x] as i64;
-                if (next[x] as i64 - y as i64).abs() < (y as i64 - up).abs() {
-                    near[y * pw + x] = next[x];
+                // The nearer of the obstacles above and below; a tie keeps the one above.
+                if (*x as i64 - y as i64).abs() < (y as i64 - *n as i64).abs() {
+                    *n = *x;
                 }
             }
         }
-        // Row pass on the inner rows: lower envelope of the parabolas (x - q)^2 + g(q)^2.
+        // Row pass on the inner rows: lower envelope of the parabolas (x - q)^2 + g(q)^2,
+        // each row's `g(q)^2 + q^2` worked out once; the scratch arrays kept per worker.
         let mut sqd = vec![0u32; w * h];
         let mut feat = vec![0u32; w * h];
-        sqd.par_chunks_mut(w.max(1)).zip(feat.par_chunks_mut(w.max(1))).enumerate().for_each(|(j, (sq, ft))| {
+        let scratch = || (vec![0usize; pw], vec![0f64; pw + 1], vec![0f64; pw]);
+        sqd.par_chunks_mut(w.max(1)).zip(feat.par_chunks_mut(w.max(1))).enumerate().for_each_init(scratch, |(v, z, f), (j, (sq, ft))| {
             let y = j + 1;
-            let g = |q: usize| {
-                let d = y as i64 - near[y * pw + q] as i64;
-                (d * d) as f64
-            };
-            let mut v = vec![0usize; pw];
-            let mut z = vec![0f64; pw + 1];
+            let near = &near[y * pw..(y + 1) * pw];
+            for (q, (fq, &n)) in f.iter_mut().zip(near).enumerate() {
+                let d = y as i64 - n as i64;
+                *fq = (d * d) as f64 + (q * q) as f64;
+            }
             let mut k = 0usize;
+            v[0] = 0;
             z[0] = f64::NEG_INFINITY;
             z[1] = f64::INFINITY;
             for q in 1..pw {
-                let fq = g(q) + (q * q) as f64;
+                let fq = f[q];
                 loop {
                     let p = v[k];
-                    let s = (fq - (g(p) + (p * p) as f64)) / (2.0 * (q as f64 - p as f64));
+                    let s = (fq - f[p]) / (2.0 * (q as f64 - p as f64));
                     if s <= z[k] && k > 0 {
                         k -= 1;
                         continue;
@@ -119,9 +127,9 @@ impl FeatureMap {
                 }
                 let p = v[k];
                 let dx = x as i64 - p as i64;
-                let gy = y as i64 - near[y * pw + p] as i64;
+                let gy = y as i64 - near[p] as i64;
                 sq[x - 1] = (dx * dx + gy * gy) as u32;
-                ft[x - 1] = (near[y * pw + p] as usize * pw + p) as u32;
+                ft[x - 1] = (near[p] as usize * pw + p) as u32;
             }
         });
         FeatureMap { w, h, sqd, feat }

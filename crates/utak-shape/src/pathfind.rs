@@ -199,7 +199,11 @@ impl Planner {
             });
             // The second thread's work ends well before the skeleton's: its core maps the
             // skeleton's fresh pages meanwhile (`utak_skeleton::prefault`).
-            (utak_skeleton::prefault::prefaulted(|| ThesisSkeleton::new(&screen)), since(t0))
+            let sk = utak_skeleton::prefault::prefaulted(|| {
+                utak_skeleton::prefault::skeleton_ahead(screen.width(), screen.height());
+                ThesisSkeleton::new(&screen)
+            });
+            (sk, since(t0))
         });
         let (features, t_f, cuts, t_c) = other.expect("the scope waits for its task");
         if std::env::var_os("UTAK_SHAPE_TIMING").is_some() {

@@ -124,6 +124,19 @@ pub(crate) fn take_stale<T: Pooled + Default>(n: usize) -> Vec<T> {
     }
 }
 
+/// Make this thread's pool hold `count` buffers of `T` of at least `n` elements (and less
+/// than `2n`, so that a buffer kept for a larger request is not counted): fresh ones, zeroed
+/// by the allocator, are added, and their byte ranges pushed on `fresh`.
+pub(crate) fn reserve<T: Pooled + Default>(n: usize, count: usize, fresh: &mut Vec<(usize, usize)>) {
+    let fits = |v: &Vec<T>| v.capacity() >= n && v.capacity() < 2 * n.max(1);
+    let have = T::with_pool(|p| p.iter().filter(|v| fits(v)).count()).unwrap_or(count);
+    for _ in have..count {
+        let v = vec![T::default(); n];
+        fresh.push((v.as_ptr() as usize, bytes(&v)));
+        give(v);
+    }
+}
+
 /// Give a buffer back to this thread's pool (or free it: small, over the limit, or the
 /// pool of its type full, in which case the smallest buffer goes).
 pub(crate) fn give<T: Pooled>(v: Vec<T>) {

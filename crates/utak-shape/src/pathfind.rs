@@ -377,8 +377,11 @@ impl Planner {
         let mut drafts: Vec<Draft> = paths
             .iter()
             .map(|mid| {
-                let n = sc.len() + mid.len() + gc.len();
-                self.draft(sc.iter().chain(mid.iter().skip(1)).chain(gc.iter().rev().skip(1)).copied(), n, q)
+                let mut cells = Vec::with_capacity(sc.len() + mid.len() + gc.len());
+                cells.extend_from_slice(&sc);
+                cells.extend_from_slice(&mid[1.min(mid.len())..]);
+                cells.extend(gc.iter().rev().skip(1));
+                self.draft(cells, q)
             })
             .collect();
         drafts.sort_by(|a, b| a.length.total_cmp(&b.length));
@@ -484,17 +487,17 @@ impl Planner {
         None
     }
 
-    /// Lay and tighten a route from its cells (about `n` of them).
-    fn draft(&self, cells: impl Iterator<Item = usize>, n: usize, q: &Query) -> Draft {
+    /// A route's cells as runs of screen cells `(i, j)`, split where a passage's fine path
+    /// is spliced in, and the passages spliced (index, whether forwards).
+    fn runs_of(&self, cells: &[usize]) -> (Vec<Vec<(i64, i64)>>, Vec<(usize, bool)>) {
         let scr = &self.screen;
-        let w = scr.width();
-        // Runs of screen cells, split where a passage's fine path is spliced in.
-        let mut runs: Vec<Vec<(i64, i64)>> = vec![Vec::with_capacity(n)];
+        let mut runs: Vec<Vec<(i64, i64)>> = vec![Vec::with_capacity(cells.len())];
         let mut splices: Vec<(usize, bool)> = Vec::new();
-        // Screen cells number below 2^32 (`screen::MAX_CELLS`): 32-bit divisions are quicker.
-        let w32 = w as u32;
-        let at = |c: usize| ((c as u32 % w32) as i64, (c as u32 / w32) as i64);
-        for c in cells {
+        let at = |c: usize| {
+            let (i, j) = scr.coords(c);
+            (i as i64, j as i64)
+        };
+        for &c in cells {
             match crate::pathgraph::marker(c) {
                 Some((p, fwd)) => {
                     // Down the climb to the passage, the fine path, up the climb beyond it.
@@ -507,6 +510,13 @@ impl Planner {
                 None => runs.last_mut().unwrap().push(at(c)),
             }
         }
+        (runs, splices)
+    }
+
+    /// Lay and tighten a route from its cells.
+    fn draft(&self, cells: Vec<usize>, q: &Query) -> Draft {
+        let scr = &self.screen;
+        let n = cells.len();
         // Each point laid with its cell (`usize::MAX` for the start, the goal and passages'
         // points), whose clearance is the radius of a disc round its centre known to be free
         // (for the exact tightening's first straightening).
@@ -524,8 +534,8 @@ impl Planner {
                 of.push(scr.index(i as usize, j as usize));
             }
         };
-        let lay = |runs: &[Vec<(i64, i64)>]| {
-            let (mut pts, mut of) = (Vec::with_capacity(n / 2), Vec::with_capacity(n / 2));
+        let lay = |runs: &[Vec<(i64, i64)>], splices: &[(usize, bool)]| {
+            let (mut pts, mut of) = (Vec::with_capacity(n + 2), Vec::with_capacity(n + 2));
             pts.push(q.start);
             of.push(usize::MAX);
             for (k, run) in runs.iter().enumerate() {
@@ -544,7 +554,8 @@ impl Planner {
             of.push(usize::MAX);
             (pts, of)
         };
-        let (laid, of) = lay(&runs);
+        let (runs, splices) = self.runs_of(&cells);
+        let (laid, of) = lay(&runs, &splices);
         let cs = scr.window.cell_size();
         let free = |s: usize| if of[s] == usize::MAX { 0.0 } else { self.features.centre_clearance(of[s]) * cs * (1.0 - 1e-9) };
         let cell_ok = |i: i64, j: i64| scr.free_at(i, j) && self.fits(scr.index(i as usize, j as usize), q.radius);
@@ -553,7 +564,7 @@ impl Planner {
             (Tighten::Exact, false) => rope::tighten_exact(&rope::straighten_in_discs(&laid, free), &scr.cartesian),
             _ => {
                 let cross = |a: (i64, i64), b: (i64, i64)| self.cuts.crossing((a.0 as usize, a.1 as usize), (b.0 as usize, b.1 as usize));
-                lay(&runs.iter().map(|r| rope::taut_thesis(r, &cell_ok, &cross)).collect::<Vec<_>>()).0
+                lay(&runs.iter().map(|r| rope::taut_thesis(r, &cell_ok, &cross)).collect::<Vec<_>>(), &splices).0
             }
         };
         let length = rope::length(&points);
@@ -605,7 +616,14 @@ impl Planner {
     /// Measure a route that is kept (its clearance) and describe it when asked.
     fn finish(&self, r: &mut Route, describe: bool) {
         let scr = &self.screen;
-        r.clearance = r.points.windows(2).map(|s| scr.cartesian.segment_distance(s[0], s[1])).fold(f64::INFINITY, f64::min);
+        // A taut route mostly wraps a corner, where its clearance is 0: no need to go on.
+        r.clearance = f64::INFINITY;
+        for s in r.points.windows(2) {
+            r.clearance = r.clearance.min(scr.cartesian.segment_distance(s[0], s[1]));
+            if r.clearance == 0.0 {
+                break;
+            }
+        }
         if describe {
             r.steps = self.describe(r);
         }

@@ -747,26 +747,26 @@ impl PathGraph {
         found
             .into_iter()
             .map(|mut li| {
-                let mut rev: Vec<Vec<usize>> = Vec::new();
+                // Walked back from the goal: each label's vertex, then the cells of the edge
+                // that led to it, backwards; reversed at the end.
+                let mut cells: Vec<usize> = Vec::new();
                 while li != u32::MAX {
                     let (v, _, _, prev, via) = labels[li as usize];
-                    let mut piece = vec![cell_of(v)];
+                    cells.push(cell_of(v));
                     match via {
                         Via::Start => {}
                         Via::Chain(c, fwd) => {
                             let ch = &self.chains[c as usize];
                             if fwd {
-                                piece.extend(ch.cells.iter().rev().map(|&x| x as usize));
+                                cells.extend(ch.cells.iter().rev().map(|&x| x as usize));
                             } else {
-                                piece.extend(ch.cells.iter().map(|&x| x as usize));
+                                cells.extend(ch.cells.iter().map(|&x| x as usize));
                             }
                         }
-                        Via::Virt(e) => piece.extend(virt[e].2.iter().rev().map(|&x| x as usize)),
+                        Via::Virt(e) => cells.extend(virt[e].2.iter().rev().map(|&x| x as usize)),
                     }
-                    rev.push(piece);
                     li = prev;
                 }
-                let mut cells: Vec<usize> = rev.into_iter().flatten().collect();
                 cells.reverse();
                 cells
             })

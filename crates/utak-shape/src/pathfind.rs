@@ -139,10 +139,15 @@ impl Route {
 }
 
 
+/// A route's screen cells `(i, j)` in runs, split where passages are spliced in.
+type Runs = Vec<Vec<(i64, i64)>>;
+/// The passages spliced between runs: (passage, whether forwards).
+type Splices = Vec<(usize, bool)>;
+
 /// A candidate route laid and tightened ([`Planner::draft`]), not yet measured.
 struct Draft {
-    runs: Vec<Vec<(i64, i64)>>,
-    splices: Vec<(usize, bool)>,
+    runs: Runs,
+    splices: Splices,
     laid: Vec<P2>,
     points: Vec<P2>,
     length: f64,
@@ -489,10 +494,10 @@ impl Planner {
 
     /// A route's cells as runs of screen cells `(i, j)`, split where a passage's fine path
     /// is spliced in, and the passages spliced (index, whether forwards).
-    fn runs_of(&self, cells: &[usize]) -> (Vec<Vec<(i64, i64)>>, Vec<(usize, bool)>) {
+    fn runs_of(&self, cells: &[usize]) -> (Runs, Splices) {
         let scr = &self.screen;
-        let mut runs: Vec<Vec<(i64, i64)>> = vec![Vec::with_capacity(cells.len())];
-        let mut splices: Vec<(usize, bool)> = Vec::new();
+        let mut runs: Runs = vec![Vec::with_capacity(cells.len())];
+        let mut splices: Splices = Vec::new();
         let at = |c: usize| {
             let (i, j) = scr.coords(c);
             (i as i64, j as i64)

@@ -184,6 +184,8 @@ def test_pickle_round_trip() -> None:
         ({"image": np.zeros((0, 3), dtype=int)}, ValueError, "at least one row"),
         ({"image": np.zeros((3, 3))}, TypeError, "dtype float64"),
         ({"image": -np.ones((3, 3), dtype=int)}, ValueError, "labels must be >= 0"),
+        ({"image": np.array([[0, 3], [-2, 0]], dtype=np.int32)}, ValueError, r"image: labels must be >= 0 \(0 = free\), found -2"),
+        ({"image": np.array([[0, 2**40]], dtype=np.int64)}, ValueError, "fit in int32"),
         ({"image": np.zeros((3, 3), dtype=int), "connectivity": 4}, ValueError, "connectivity"),
         ({"image": np.zeros((3, 3), dtype=int), "connectivity": True}, ValueError, "connectivity"),
         ({"image": np.zeros((3, 3), dtype=int), "algorithm": "skel4"}, ValueError, "algorithm"),

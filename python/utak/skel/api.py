@@ -29,6 +29,11 @@ def _labels(image: Any) -> npt.NDArray[np.int32]:
         raise TypeError(
             f"image: expected a boolean free-space mask or integer labels, got dtype {arr.dtype}"
         )
+    if arr.dtype == np.int32:
+        # Every value fits, and the Rust grid refuses negative labels itself (with the same
+        # message) as it reads them: two passes over the image fewer, which on a small
+        # image cost several percent of the whole job.
+        return np.ascontiguousarray(arr)
     if arr.size and int(arr.min()) < 0:
         raise ValueError(f"image: labels must be >= 0 (0 = free), found {int(arr.min())}")
     if arr.size and int(arr.max()) > np.iinfo(np.int32).max:

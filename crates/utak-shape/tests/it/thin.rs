@@ -48,6 +48,21 @@ fn components(scr: &Screen, inside: &dyn Fn(usize) -> bool, eight: bool, outside
     n + (outside_in && !touched_outside) as usize
 }
 
+/// `blobs` random discs of radius 1 to `r_max` over the screen, as a mask (of free cells
+/// only when `free_only`).
+fn blob_mask(scr: &Screen, rng: &mut crate::common::Rng, blobs: usize, r_max: f64, free_only: bool) -> Vec<bool> {
+    let (w, h) = (scr.width(), scr.height());
+    let mut on = vec![false; w * h];
+    for _ in 0..blobs {
+        let (ci, cj, r) = (rng.range(0.0, w as f64), rng.range(0.0, h as f64), rng.range(1.0, r_max));
+        for (c, o) in on.iter_mut().enumerate() {
+            let (i, j) = ((c % w) as f64 + 0.5, (c / w) as f64 + 0.5);
+            *o |= (i - ci).hypot(j - cj) <= r && (!free_only || scr.is_free(c));
+        }
+    }
+    on
+}
+
 /// The thinning as first written: every peel tests every cell left (the library retests only
 /// the neighbours of cells just removed), by Yokoi's 8-connectivity number worked out here.
 fn thin_every_cell(scr: &Screen, on: &mut [bool]) {
@@ -94,16 +109,8 @@ proptest! {
     fn thinning_retests_only_what_changed_and_removes_the_same_cells(seed in 0u64..1_000_000, blobs in 1usize..9) {
         let size = 32.0;
         let scr = screen(&clutter(seed, 4, size), size, 1.0);
-        let n = scr.width() * scr.height();
-        let mut rng = Rng(seed ^ 0x51ed_270b);
-        let mut on = vec![false; n];
-        for _ in 0..blobs {
-            let (ci, cj, r) = (rng.range(0.0, size), rng.range(0.0, size), rng.range(1.0, 9.0));
-            for (c, o) in on.iter_mut().enumerate() {
-                let (i, j) = ((c % scr.width()) as f64 + 0.5, (c / scr.width()) as f64 + 0.5);
-                *o |= (i - ci).hypot(j - cj) <= r;
-            }
-        }
+        // Obstacle cells too: the thinning drops those first.
+        let mut on = blob_mask(&scr, &mut Rng(seed ^ 0x51ed_270b), blobs, 9.0, false);
         let mut plain = on.clone();
         thin_every_cell(&scr, &mut plain);
         thin(&scr, &mut on);
@@ -119,15 +126,7 @@ proptest! {
         let scr = screen(&clutter(seed, 3, size), size, 1.0);
         let n = scr.width() * scr.height();
         // A mask of fat blobs (discs of free cells), so that there is something to thin.
-        let mut rng = Rng(seed ^ 0x9e37_79b9);
-        let mut on = vec![false; n];
-        for _ in 0..blobs {
-            let (ci, cj, r) = (rng.range(0.0, size), rng.range(0.0, size), rng.range(1.0, 5.0));
-            for (c, o) in on.iter_mut().enumerate() {
-                let (i, j) = ((c % scr.width()) as f64 + 0.5, (c / scr.width()) as f64 + 0.5);
-                *o |= (i - ci).hypot(j - cj) <= r && scr.is_free(c);
-            }
-        }
+        let mut on = blob_mask(&scr, &mut Rng(seed ^ 0x9e37_79b9), blobs, 5.0, true);
         let before = on.clone();
         thin(&scr, &mut on);
         prop_assert!((0..n).all(|c| !on[c] || before[c]), "thinning only removes cells");

@@ -102,8 +102,9 @@ pub(crate) fn fresh<T>(v: Vec<T>) -> Vec<T> {
 /// helper map their pages in the order the skeleton first writes them: the pages are then
 /// mapped while the skeleton works on the ones before, not when it first writes each
 /// (SHAPE's planner, whose second core is free part of the time). Buffers the pool holds
-/// already are not taken again; outside [`prefaulted`], and for images under a few
-/// hundred thousand cells, nothing happens. The skeleton computed is the same either way.
+/// already are not taken again; outside [`prefaulted`], and for images under about half a
+/// million cells (buffers of under [`MIN_BYTES`]), nothing happens. The skeleton computed is
+/// the same either way.
 ///
 /// ```
 /// use utak_skeleton::{prefault, Options, Skeleton};

@@ -268,7 +268,8 @@ impl Contacts {
             chain::<true>(&cand, east, &mut value[r..r + w]);
             parent_masks(&value, r, w, &lo, &mut mask);
             for i in (0..w).rev() {
-                if free(r + i) {
+                // No lower parent: the cell keeps the first scan's empty set.
+                if free(r + i) && mask[i] != 0 {
                     c.pass_mask(r + i, &lo, mask[i], false, &mut scratch);
                 }
             }
@@ -289,7 +290,10 @@ impl Contacts {
                     first[i] = p as u32;
                     continue;
                 }
-                c.pass_mask(p, &up, m, true, &mut scratch);
+                // No upper parent: the union of the cell's own set alone leaves it as it is.
+                if m != 0 {
+                    c.pass_mask(p, &up, m, true, &mut scratch);
+                }
                 let cv = c.ct[p];
                 first[i] = if cv & FLAG == 0 { cv } else { c.pool[(cv & !FLAG) as usize + 1] };
             }

@@ -384,9 +384,9 @@ impl Planner {
             .map(|mid| {
                 let mut cells = Vec::with_capacity(sc.len() + mid.len() + gc.len());
                 cells.extend_from_slice(&sc);
-                cells.extend_from_slice(&mid[1.min(mid.len())..]);
+                cells.extend_from_slice(mid.get(1..).unwrap_or_default());
                 cells.extend(gc.iter().rev().skip(1));
-                self.draft(cells, q)
+                self.draft(&cells, q)
             })
             .collect();
         drafts.sort_by(|a, b| a.length.total_cmp(&b.length));
@@ -519,7 +519,7 @@ impl Planner {
     }
 
     /// Lay and tighten a route from its cells.
-    fn draft(&self, cells: Vec<usize>, q: &Query) -> Draft {
+    fn draft(&self, cells: &[usize], q: &Query) -> Draft {
         let scr = &self.screen;
         let n = cells.len();
         // Each point laid with its cell (`usize::MAX` for the start, the goal and passages'
@@ -559,9 +559,10 @@ impl Planner {
             of.push(usize::MAX);
             (pts, of)
         };
-        let (runs, splices) = self.runs_of(&cells);
+        let (runs, splices) = self.runs_of(cells);
         let (laid, of) = lay(&runs, &splices);
         let cs = scr.window.cell_size();
+        // A hair inside the bound, against the rounding of the centres' world coordinates.
         let free = |s: usize| if of[s] == usize::MAX { 0.0 } else { self.features.centre_clearance(of[s]) * cs * (1.0 - 1e-9) };
         let cell_ok = |i: i64, j: i64| scr.free_at(i, j) && self.fits(scr.index(i as usize, j as usize), q.radius);
         let points = match (q.tighten, q.radius > 0.0) {

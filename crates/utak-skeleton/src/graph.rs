@@ -67,9 +67,7 @@ impl SkeletalGraph {
         for &v in &node_of {
             gr.point_start[v as usize + 1] += 1;
         }
-        for v in 0..nv {
-            gr.point_start[v + 1] += gr.point_start[v];
-        }
+        crate::csr::offsets_from_counts(&mut gr.point_start);
         let mut fill = gr.point_start.clone();
         gr.points = vec![0; set.len()];
         for (i, &v) in node_of.iter().enumerate() {
@@ -201,10 +199,7 @@ impl SkeletalGraph {
         mut f: impl FnMut(u32),
     ) {
         for &x in self.points_of(v) {
-            let (cells, k) = crate::ridge::point_cells(g, hg_w, x as usize);
-            for &q in &cells[..k] {
-                c.get(q).iter().for_each(|&k| f(k));
-            }
+            crate::ridge::for_each_point_cell(g, hg_w, x as usize, |q| c.get(q).iter().for_each(|&k| f(k)));
         }
     }
 

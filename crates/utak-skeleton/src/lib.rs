@@ -19,6 +19,7 @@
 pub mod arith;
 mod coarse;
 pub mod contact;
+mod csr;
 pub mod csquare;
 pub mod euclid;
 pub mod graph;

@@ -50,9 +50,7 @@ pub(crate) fn adjacency(gr: &SkeletalGraph) -> (Vec<u32>, Vec<(u32, u32)>) {
         start[e[0] as usize + 1] += 1;
         start[e[1] as usize + 1] += 1;
     }
-    for i in 0..n {
-        start[i + 1] += start[i];
-    }
+    crate::csr::offsets_from_counts(&mut start);
     let mut fill = start.clone();
     let mut adj = vec![(0u32, 0u32); start[n] as usize];
     for (k, e) in gr.edges.iter().enumerate() {

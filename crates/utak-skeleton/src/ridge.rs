@@ -126,9 +126,7 @@ fn bucket_order(items: &[(u16, u32)]) -> (Vec<u32>, Vec<u32>) {
     for &(k, _) in items {
         start[k as usize + 1] += 1;
     }
-    for k in 0..nb {
-        start[k + 1] += start[k];
-    }
+    crate::csr::offsets_from_counts(&mut start);
     let mut at = start.clone();
     let mut out = vec![0u32; items.len()];
     for &(k, x) in items {
@@ -293,9 +291,15 @@ fn set_bytes(s: &[u8], bit: u8) -> impl Iterator<Item = usize> + '_ {
     debug_assert!(bit.is_power_of_two());
     let shift = bit.trailing_zeros();
     (0..s.len().div_ceil(8)).flat_map(move |k| {
-        let c = &s[8 * k..(8 * k + 8).min(s.len())];
-        let mut b = [0u8; 8];
-        b[..c.len()].copy_from_slice(c);
+        // A whole word read as one (a copy of a varying length was a call to `memcpy`).
+        let b = match s.get(8 * k..8 * k + 8) {
+            Some(c) => <[u8; 8]>::try_from(c).expect("eight bytes"),
+            None => {
+                let mut b = [0u8; 8];
+                b[..s.len() - 8 * k].copy_from_slice(&s[8 * k..]);
+                b
+            }
+        };
         // The bit of each byte moved to its lowest place, then the eight gathered into one
         // byte by a multiply (byte i's to bit i; no two partial products overlap).
         let low = (u64::from_le_bytes(b) >> shift) & 0x0101_0101_0101_0101;
@@ -314,23 +318,35 @@ fn set_bytes(s: &[u8], bit: u8) -> impl Iterator<Item = usize> + '_ {
 /// keep only the width, as the skeletal graph does).
 #[inline(always)]
 pub(crate) fn point_cells(g: &Grid, half_w: usize, x: usize) -> ([usize; 4], usize) {
-    let (hx, hy) = (x % half_w, x / half_w);
-    let p = (hy / 2) * g.pw + hx / 2;
     let mut out = [0usize; 4];
     let mut k = 0;
-    let cand: &[usize] = match (hx % 2, hy % 2) {
-        (0, 0) => &[p],
-        (1, 0) => &[p, p + 1],
-        (0, 1) => &[p, p + g.pw],
-        _ => &[p, p + 1, p + g.pw, p + g.pw + 1],
+    for_each_point_cell(g, half_w, x, |c| {
+        out[k] = c;
+        k += 1;
+    });
+    (out, k)
+}
+
+/// Call `f` on each cell of [`point_cells`], in the same order. For callers that go on to
+/// each cell's contacts: handing the cells over in an array written a slot at a time and
+/// then read whole stalled on the stores (the store-to-load forwarding fails).
+#[inline(always)]
+pub(crate) fn for_each_point_cell(g: &Grid, half_w: usize, x: usize, mut f: impl FnMut(usize)) {
+    let (hx, hy) = (x % half_w, x / half_w);
+    let p = (hy / 2) * g.pw + hx / 2;
+    let (pw, cand) = (g.pw, [p, p + 1, p + g.pw, p + g.pw + 1]);
+    // Whole arrays, then one loop (one copy of `f`): the same cells in the same order.
+    let (cand, k) = match (hx % 2, hy % 2) {
+        (0, 0) => (cand, 1),
+        (1, 0) => (cand, 2),
+        (0, 1) => ([p, p + pw, 0, 0], 2),
+        _ => (cand, 4),
     };
-    for &c in cand {
+    for &c in &cand[..k] {
         if g.labels[c] == 0 {
-            out[k] = c;
-            k += 1;
+            f(c);
         }
     }
-    (out, k)
 }
 
 impl Drop for HalfGrid {
@@ -423,7 +439,7 @@ impl HalfGrid {
     /// From the same loads: the neighbourhood mask of point `x`, and which neighbours would
     /// need a second look if `x` went (in the set, looked at, not queued; anchors only in
     /// thinning's second phase).
-    #[inline]
+    #[inline(always)]
     fn look(&self, x: usize, phase2: bool) -> (u8, u8) {
         let (mut m, mut again) = (0u8, 0u8);
         let skip = if phase2 { 0 } else { ANCHOR };
@@ -553,7 +569,7 @@ impl HalfGrid {
         queue.clear();
     }
 
-    #[inline]
+    #[inline(always)]
     fn visit(&mut self, x: usize, table: &[bool; 256], phase2: bool, queue: &mut Vec<u32>) {
         let s = self.state[x];
         if s & IN == 0 {

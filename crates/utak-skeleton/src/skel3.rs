@@ -57,7 +57,9 @@ impl crate::contact::CellDone for PairTests<'_> {
     /// The tests give nothing on a cell with one contact whose west and north neighbours
     /// (where free) have one contact each, neighbourly with it: nearly every cell. Those
     /// are sifted out for the whole row at once (without branches, so that it vectorises);
-    /// the rest get [`PairTests::done`], in order.
+    /// without step points to leave out, so are all the cells with one contact about them
+    /// (their pairs are settled in the same loop). The rest get [`PairTests::done`], in
+    /// order.
     #[inline(always)]
     fn row(&mut self, c: &Contacts, labels: &[i32], r: usize, w: usize) {
         let pw = self.pw;
@@ -65,17 +67,37 @@ impl crate::contact::CellDone for PairTests<'_> {
         let (here, west, north) = (&ct[r..r + w], &ct[r - 1..r - 1 + w], &ct[r - pw..r - pw + w]);
         let (lh, lw, ln) = (&labels[r..r + w], &labels[r - 1..r - 1 + w], &labels[r - pw..r - pw + w]);
         let need = &mut self.need[..w];
+        // `&` and `|`, not `&&` and `||`, here and below: no branches, so that the loops
+        // vectorise.
         let near = |a: u32, b: u32| {
             let d = a.wrapping_sub(b) as i32;
-            d == 0 || d == 1 || d == -1 || d == pw as i32 || d == -(pw as i32)
+            (d == 0) | (d == 1) | (d == -1) | (d == pw as i32) | (d == -(pw as i32))
         };
-        for i in 0..w {
-            let (a, b, n) = (here[i], west[i], north[i]);
-            // Several contacts somewhere (or none, which a free cell never has here).
-            let several = (a | b | n) & crate::contact::FLAG != 0;
-            let apart_w = lw[i] == 0 && !near(a, b);
-            let apart_n = ln[i] == 0 && !near(a, n);
-            need[i] = lh[i] == 0 && (several | apart_w | apart_n);
+        if self.steps.is_none() {
+            // Without step points to leave out, a cell whose three entries are single
+            // contacts is settled here too: it is no ridge cell, and its pairs are apart
+            // exactly when their contacts are not neighbourly (what `done` would find). Only
+            // the cells with several contacts about them are left to `done`, which marks
+            // nothing false (these marks are written once, by this row's cells).
+            let (east, south) = (&mut self.east[r - 1..r - 1 + w], &mut self.south[r - pw..r - pw + w]);
+            for i in 0..w {
+                let (a, b, n) = (here[i], west[i], north[i]);
+                // Several contacts somewhere (or none, which a free cell never has here).
+                let several = (a | b | n) & crate::contact::FLAG != 0;
+                let single = (lh[i] == 0) & !several;
+                east[i] = single & (lw[i] == 0) & !near(a, b);
+                south[i] = single & (ln[i] == 0) & !near(a, n);
+                need[i] = (lh[i] == 0) & several;
+            }
+        } else {
+            for i in 0..w {
+                let (a, b, n) = (here[i], west[i], north[i]);
+                // Several contacts somewhere (or none, which a free cell never has here).
+                let several = (a | b | n) & crate::contact::FLAG != 0;
+                let apart_w = (lw[i] == 0) & !near(a, b);
+                let apart_n = (ln[i] == 0) & !near(a, n);
+                need[i] = (lh[i] == 0) & (several | apart_w | apart_n);
+            }
         }
         for i in 0..w {
             if self.need[i] {

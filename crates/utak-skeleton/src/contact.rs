@@ -291,10 +291,8 @@ impl Contacts {
                     continue;
                 }
                 // No upper parent: the union of the cell's own set alone leaves it as it is.
-                if m != 0 {
-                    c.pass_mask(p, &up, m, true, &mut scratch);
-                }
-                let cv = c.ct[p];
+                // The new entry as returned, not reloaded from the store just made.
+                let cv = if m != 0 { c.pass_mask(p, &up, m, true, &mut scratch) } else { c.ct[p] };
                 first[i] = if cv & FLAG == 0 { cv } else { c.pool[(cv & !FLAG) as usize + 1] };
             }
             done.row(&c, &g.labels, r, w);
@@ -305,11 +303,11 @@ impl Contacts {
     }
 
     /// [`Contacts::pass`] with the parents given as a mask over the links `offs` (set bits,
-    /// lowest first: the links in their order, as in `pass`).
+    /// lowest first: the links in their order, as in `pass`); the cell's new raw entry.
     #[inline(always)]
-    fn pass_mask(&mut self, p: usize, offs: &[isize; 4], mask: u8, keep: bool, scratch: &mut Vec<u32>) {
+    fn pass_mask(&mut self, p: usize, offs: &[isize; 4], mask: u8, keep: bool, scratch: &mut Vec<u32>) -> u32 {
         let parents = Bits(mask).map(move |k| (p as isize + offs[k]) as usize);
-        self.union_into(p, parents, keep, scratch);
+        self.union_into(p, parents, keep, scratch)
     }
 
     /// Build from per-cell results computed elsewhere (the parallel variant): `single[p]` is
@@ -354,9 +352,10 @@ impl Contacts {
     }
 
     /// The union of the contacts of `parents` (and of `p`'s own when `keep`) into `p`, with
-    /// a fast path for the common case of one contact shared by all (no set is built).
+    /// a fast path for the common case of one contact shared by all (no set is built); `p`'s
+    /// new raw entry.
     #[inline(always)]
-    fn union_into(&mut self, p: usize, parents: impl Iterator<Item = usize> + Clone, keep: bool, scratch: &mut Vec<u32>) {
+    fn union_into(&mut self, p: usize, parents: impl Iterator<Item = usize> + Clone, keep: bool, scratch: &mut Vec<u32>) -> u32 {
         let own = if keep { Some(p) } else { None };
         let cells = own.into_iter().chain(parents);
         let mut first = EMPTY;
@@ -374,7 +373,7 @@ impl Contacts {
         }
         if !multi {
             self.ct[p] = first;
-            return;
+            return first;
         }
         scratch.clear();
         for q in cells {
@@ -383,11 +382,12 @@ impl Contacts {
         scratch.sort_unstable();
         scratch.dedup();
         if keep && self.get(p).len() == scratch.len() {
-            return;
+            return self.ct[p];
         }
         let s = std::mem::take(scratch);
         self.store(p, &s);
         *scratch = s;
+        self.ct[p]
     }
 
     /// The contacts of padded cell `p` (padded indices, ascending).

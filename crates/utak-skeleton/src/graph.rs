@@ -2,7 +2,7 @@
 //! crests as edges.
 use crate::contact::Contacts;
 use crate::grid::Grid;
-use crate::junction::{junction_sets, Ahead};
+use crate::junction::junction_sets;
 use crate::ridge::{HalfGrid, ANCHOR, IN};
 use crate::skel1::Heights;
 
@@ -78,8 +78,27 @@ impl SkeletalGraph {
         gr.pos.reserve_exact(nv);
         gr.quench.reserve_exact(nv);
         gr.kind.reserve_exact(nv);
+        let pad = crate::grid::PAD as f64;
         for v in 0..nv {
             let m = &gr.points[gr.point_start[v] as usize..gr.point_start[v + 1] as usize];
+            if let &[x] = m {
+                // A lone point, nearly every vertex: the same position, quench and kind as
+                // below, chosen without branching on the point's parity (cell, midpoint or
+                // centre), which changes from point to point along a crest. A point in the
+                // set lies on the image, so its cell's south-east neighbour is on the grid.
+                let x = x as usize;
+                let (hx, hy) = (x % hg.w, x / hg.w);
+                let p = (hy / 2) * g.pw + hx / 2;
+                let val = &h.value;
+                let (a, b, c, d) = (val[p], val[p + 1], val[p + g.pw], val[p + g.pw + 1]);
+                // `HalfGrid::key4`'s four sums, in its order of operations.
+                let key4 = [4.0 * a, 2.0 * (a + b), 2.0 * (a + c), a + b + c + d][(hx & 1) | (hy & 1) << 1];
+                let ridge = if (hx | hy) & 1 == 0 { RIDGE_CELL } else { RIDGE_POINT };
+                gr.pos.push([hx as f64 / 2.0 - pad, hy as f64 / 2.0 - pad]);
+                gr.quench.push(0.0f64.max(key4 / 4.0));
+                gr.kind.push(if hg.state[x] & ANCHOR == 0 { CONNECTOR } else { ridge });
+                continue;
+            }
             let k = m.len() as f64;
             let (mut sx, mut sy, mut q) = (0.0, 0.0, 0.0f64);
             for &x in m {
@@ -88,22 +107,10 @@ impl SkeletalGraph {
                 sy += py;
                 q = q.max(hg.key4(g, h, x as usize) / 4.0);
             }
-            let kind = if m.len() > 1 {
-                JUNCTION_SET
-            } else {
-                let x = m[0] as usize;
-                let (hx, hy) = (x % hg.w, x / hg.w);
-                if hg.state[x] & ANCHOR == 0 {
-                    CONNECTOR
-                } else if hx % 2 == 0 && hy % 2 == 0 {
-                    RIDGE_CELL
-                } else {
-                    RIDGE_POINT
-                }
-            };
+            // A junction set: its centroid, and its highest quench.
             gr.pos.push([sx / k, sy / k]);
             gr.quench.push(q);
-            gr.kind.push(kind);
+            gr.kind.push(JUNCTION_SET);
         }
         let w = hg.w as u32;
         let has = |y: u32| hg.state[y as usize] & IN != 0;
@@ -117,7 +124,11 @@ impl SkeletalGraph {
             (0.5, 0.5) => across,
             _ => dx.hypot(dy),
         };
-        let mut below = Ahead::new(&set);
+        // The points below a point are found from a cursor at the first point at or after
+        // its south-west neighbour: its south-west, south and south-east neighbours, those in
+        // the set, follow from there in this order, so their places come from which are in
+        // (a scan ahead of the cursor for each was a loop of varying length, mispredicted).
+        let mut j0 = 0;
         for (i, &x) in set.iter().enumerate() {
             let mut link = |j: usize| {
                 let (a, b) = (node_of[i], node_of[j]);
@@ -127,22 +138,24 @@ impl SkeletalGraph {
                     gr.length.push(length(pa[0] - pb[0], pa[1] - pb[1]));
                 }
             };
-            if set.get(i + 1) == Some(&(x + 1)) {
+            while j0 < set.len() && set[j0] < x + w - 1 {
+                j0 += 1;
+            }
+            let (east, west) = (has(x + 1), has(x - 1));
+            let (sw, s, se) = (has(x + w - 1), has(x + w), has(x + w + 1));
+            let js = j0 + sw as usize;
+            if east {
                 link(i + 1);
             }
-            below.seek(x + w - 1);
-            if let Some(j) = below.at(x + w) {
-                link(j);
+            if s {
+                link(js);
             }
-            if !has(x + 1) && !has(x + w) {
-                if let Some(j) = below.at(x + w + 1) {
-                    link(j);
-                }
+            // Only without the south neighbour: the south-east one is then where it would be.
+            if se && !east && !s {
+                link(js);
             }
-            if !has(x - 1) && !has(x + w) {
-                if let Some(j) = below.at(x + w - 1) {
-                    link(j);
-                }
+            if sw && !west && !s {
+                link(j0);
             }
         }
         gr

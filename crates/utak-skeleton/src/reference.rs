@@ -7,6 +7,9 @@ use crate::contact::{neighbourly_cells, neighbourly_sets};
 use crate::ridge::{simple_table, IN, ANCHOR};
 use crate::skel1::{links, offsets, Heights};
 use crate::skel3::RidgePoints;
+use crate::graph::{SkeletalGraph, CONNECTOR, JUNCTION_SET, RIDGE_CELL, RIDGE_POINT};
+use crate::junction::{junction_sets, Ahead};
+use crate::ridge::HalfGrid;
 const DONE: u8 = 4;
 const QUEUED: u8 = 8;
 
@@ -529,6 +532,110 @@ pub(crate) fn image(seed: u64) -> (Vec<i32>, usize, usize) {
     (img, w, h)
 }
 
+pub(crate) fn graph_old(hg: &HalfGrid, g: &Grid, h: &Heights) -> SkeletalGraph {
+    let set = hg.points_in();
+    let group = junction_sets(&set, hg.w);
+    // Vertex of each point: a junction set's first point comes before its other points
+    // (the group's representative is its lowest index), so numbering in order of the
+    // points numbers the vertices in order of their first points.
+    let mut node_of = vec![u32::MAX; set.len()];
+    let mut nv = 0u32;
+    for i in 0..set.len() {
+        let rep = if group[i] == u32::MAX { i } else { group[i] as usize };
+        if node_of[rep] == u32::MAX {
+            node_of[rep] = nv;
+            nv += 1;
+        }
+        node_of[i] = node_of[rep];
+    }
+    drop(group);
+    // The points of each vertex in CSR form, ascending within a vertex.
+    let nv = nv as usize;
+    let mut gr = SkeletalGraph { point_start: vec![0; nv + 1], ..SkeletalGraph::default() };
+    for &v in &node_of {
+        gr.point_start[v as usize + 1] += 1;
+    }
+    crate::csr::offsets_from_counts(&mut gr.point_start);
+    let mut fill = gr.point_start.clone();
+    gr.points = vec![0; set.len()];
+    for (i, &v) in node_of.iter().enumerate() {
+        gr.points[fill[v as usize] as usize] = set[i];
+        fill[v as usize] += 1;
+    }
+    drop(fill);
+    gr.pos.reserve_exact(nv);
+    gr.quench.reserve_exact(nv);
+    gr.kind.reserve_exact(nv);
+    for v in 0..nv {
+        let m = &gr.points[gr.point_start[v] as usize..gr.point_start[v + 1] as usize];
+        let k = m.len() as f64;
+        let (mut sx, mut sy, mut q) = (0.0, 0.0, 0.0f64);
+        for &x in m {
+            let (px, py) = hg.position(x as usize);
+            sx += px;
+            sy += py;
+            q = q.max(hg.key4(g, h, x as usize) / 4.0);
+        }
+        let kind = if m.len() > 1 {
+            JUNCTION_SET
+        } else {
+            let x = m[0] as usize;
+            let (hx, hy) = (x % hg.w, x / hg.w);
+            if hg.state[x] & ANCHOR == 0 {
+                CONNECTOR
+            } else if hx % 2 == 0 && hy % 2 == 0 {
+                RIDGE_CELL
+            } else {
+                RIDGE_POINT
+            }
+        };
+        gr.pos.push([sx / k, sy / k]);
+        gr.quench.push(q);
+        gr.kind.push(kind);
+    }
+    let w = hg.w as u32;
+    let has = |y: u32| hg.state[y as usize] & IN != 0;
+    // Most crests join two lone points half a cell apart, along or across: their two
+    // lengths are the library's `hypot` of those offsets, computed once here (the same
+    // function on the same arguments, so the same floats; a call each was 2% of the job
+    // on small images). Junction sets' centroids take the call.
+    let (along, across) = (0.5f64.hypot(0.0), 0.5f64.hypot(0.5));
+    let length = |dx: f64, dy: f64| match (dx.abs(), dy.abs()) {
+        (0.5, 0.0) | (0.0, 0.5) => along,
+        (0.5, 0.5) => across,
+        _ => dx.hypot(dy),
+    };
+    let mut below = Ahead::new(&set);
+    for (i, &x) in set.iter().enumerate() {
+        let mut link = |j: usize| {
+            let (a, b) = (node_of[i], node_of[j]);
+            if a != b {
+                let (pa, pb) = (gr.pos[a as usize], gr.pos[b as usize]);
+                gr.edges.push([a, b]);
+                gr.length.push(length(pa[0] - pb[0], pa[1] - pb[1]));
+            }
+        };
+        if set.get(i + 1) == Some(&(x + 1)) {
+            link(i + 1);
+        }
+        below.seek(x + w - 1);
+        if let Some(j) = below.at(x + w) {
+            link(j);
+        }
+        if !has(x + 1) && !has(x + w) {
+            if let Some(j) = below.at(x + w + 1) {
+                link(j);
+            }
+        }
+        if !has(x - 1) && !has(x + w) {
+            if let Some(j) = below.at(x + w - 1) {
+                link(j);
+            }
+        }
+    }
+    gr
+}
+
 #[test]
 fn stages_match_the_reference() {
     let deep = std::env::var("UTAK_DEEP").is_ok();
@@ -563,6 +670,17 @@ fn stages_match_the_reference() {
                 let banded: Vec<bool> = rows.finish(&g).iter().map(|&s| s & crate::ridge::IN != 0).collect();
                 assert_eq!(banded, crate::ridge::coarse(&g, &h1, &r1, Some(&p1)), "seed {seed}");
             }
+            // The skeletal graph from the thinned half-grid.
+            let band = crate::ridge::coarse_state(&g, &h1, &r1, Some(&p1));
+            let mut hg = crate::ridge::HalfGrid::new(&g);
+            hg.mark_band(&g, &band, &r1, Some(&p1));
+            hg.thin(&g, &h1);
+            let (a, b) = (graph_old(&hg, &g, &h1), SkeletalGraph::from_half_grid(&hg, &g, &h1));
+            let bits2 = |v: &[[f64; 2]]| v.iter().flat_map(|x| x.map(f64::to_bits)).collect::<Vec<_>>();
+            assert_eq!(bits2(&a.pos), bits2(&b.pos), "seed {seed}");
+            assert_eq!(bits(&a.quench), bits(&b.quench), "seed {seed}");
+            assert_eq!(bits(&a.length), bits(&b.length), "seed {seed}");
+            assert_eq!((a.kind, a.points, a.point_start, a.edges), (b.kind, b.points, b.point_start, b.edges), "seed {seed}");
         }
     }
 }

@@ -306,6 +306,20 @@ impl Contacts {
     /// lowest first: the links in their order, as in `pass`); the cell's new raw entry.
     #[inline(always)]
     fn pass_mask(&mut self, p: usize, offs: &[isize; 4], mask: u8, keep: bool, scratch: &mut Vec<u32>) -> u32 {
+        if mask & (mask - 1) == 0 {
+            // One parent (seven unions in ten on the benchmark room): its entry is the
+            // union when the cell has none of its own, or the same one. A parent's pooled
+            // set is then shared, not copied: entries in the pool are never changed.
+            let v = self.ct[(p as isize + offs[mask.trailing_zeros() as usize]) as usize];
+            let own = if keep { self.ct[p] } else { EMPTY };
+            if v == EMPTY {
+                return own;
+            }
+            if own == EMPTY || own == v {
+                self.ct[p] = v;
+                return v;
+            }
+        }
         let parents = Bits(mask).map(move |k| (p as isize + offs[k]) as usize);
         self.union_into(p, parents, keep, scratch)
     }

@@ -306,16 +306,20 @@ impl Contacts {
     /// lowest first: the links in their order, as in `pass`); the cell's new raw entry.
     #[inline(always)]
     fn pass_mask(&mut self, p: usize, offs: &[isize; 4], mask: u8, keep: bool, scratch: &mut Vec<u32>) -> u32 {
-        if mask & (mask - 1) == 0 {
-            // One parent (seven unions in ten on the benchmark room): its entry is the
-            // union when the cell has none of its own, or the same one. A parent's pooled
-            // set is then shared, not copied: entries in the pool are never changed.
-            let v = self.ct[(p as isize + offs[mask.trailing_zeros() as usize]) as usize];
+        if mask.count_ones() <= 2 {
+            // One or two parents (nearly every union on the benchmark room; eight in ten have
+            // one): when their entries and the cell's own, leaving out empty ones, are all
+            // the same, that entry is the union. A pooled set is then shared, not copied:
+            // the pool is append-only, its sets never change.
+            let at = |k: u32| (p as isize + offs[k as usize]) as usize;
+            let (a, b) = (self.ct[at(mask.trailing_zeros())], self.ct[at(7 - mask.leading_zeros())]);
             let own = if keep { self.ct[p] } else { EMPTY };
-            if v == EMPTY {
-                return own;
-            }
-            if own == EMPTY || own == v {
+            let join = |x: u32, y: u32| match (x, y) {
+                (EMPTY, _) => Some(y),
+                (_, EMPTY) => Some(x),
+                _ => (x == y).then_some(x),
+            };
+            if let Some(v) = join(a, b).and_then(|v| join(own, v)) {
                 self.ct[p] = v;
                 return v;
             }

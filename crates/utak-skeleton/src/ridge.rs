@@ -287,7 +287,7 @@ fn prefetch_rows(st: &[u8], p: usize, pw: usize) {
 
 /// The indices of the bytes of `s` with a bit of `bit` set, ascending; read eight bytes at
 /// a time, skipping empty words (the sets looked for are sparse).
-fn set_bytes(s: &[u8], bit: u8) -> impl Iterator<Item = usize> + '_ {
+pub(crate) fn set_bytes(s: &[u8], bit: u8) -> impl Iterator<Item = usize> + '_ {
     debug_assert!(bit.is_power_of_two());
     let shift = bit.trailing_zeros();
     (0..s.len().div_ceil(8)).flat_map(move |k| {

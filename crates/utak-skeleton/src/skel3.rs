@@ -29,8 +29,9 @@ struct PairTests<'a> {
     band: Option<(&'a Grid, CoarseRows)>,
     /// Step points are not kept (see [`crate::steps`]).
     steps: Option<(&'a Grid, Steps)>,
-    /// A row's cells that need the tests (reused).
-    need: Vec<bool>,
+    /// A row's cells that need the tests, 1 where they do (reused; bytes, so that they
+    /// are looked through eight at a time).
+    need: Vec<u8>,
 }
 
 impl PairTests<'_> {
@@ -87,7 +88,7 @@ impl crate::contact::CellDone for PairTests<'_> {
                 let single = (lh[i] == 0) & !several;
                 east[i] = single & (lw[i] == 0) & !near(a, b);
                 south[i] = single & (ln[i] == 0) & !near(a, n);
-                need[i] = (lh[i] == 0) & several;
+                need[i] = ((lh[i] == 0) & several) as u8;
             }
         } else {
             for i in 0..w {
@@ -96,14 +97,14 @@ impl crate::contact::CellDone for PairTests<'_> {
                 let several = (a | b | n) & crate::contact::FLAG != 0;
                 let apart_w = (lw[i] == 0) & !near(a, b);
                 let apart_n = (ln[i] == 0) & !near(a, n);
-                need[i] = (lh[i] == 0) & (several | apart_w | apart_n);
+                need[i] = ((lh[i] == 0) & (several | apart_w | apart_n)) as u8;
             }
         }
-        for i in 0..w {
-            if self.need[i] {
-                self.done(c, r + i);
-            }
+        let need = std::mem::take(&mut self.need);
+        for i in crate::ridge::set_bytes(&need[..w], 1) {
+            self.done(c, r + i);
         }
+        self.need = need;
     }
 
     #[inline(always)]
@@ -216,7 +217,7 @@ impl RidgePoints {
             // The fused 8-connected scans, with the pair tests inlined into their last scan.
             let band = band.then(|| (g, CoarseRows::new(g)));
             let steps = steps.map(|b| (g, Steps::new(b)));
-            let need = vec![false; g.w];
+            let need = vec![0u8; g.w];
             let mut t = PairTests { labels: &g.labels, pw, cells: &mut cells, east: &mut east, south: &mut south, band, steps, need };
             let (h, c) = Contacts::scans8(g, &mut t);
             let rows = t.band.map(|(_, b)| b);

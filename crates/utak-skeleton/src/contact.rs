@@ -267,9 +267,11 @@ impl Contacts {
             let east = value[r + w];
             chain::<true>(&cand, east, &mut value[r..r + w]);
             parent_masks(&value, r, w, &lo, &mut mask);
+            // An obstacle cell has no parents (its height 0 is below every neighbour's plus a
+            // link), so the masks alone pick the free cells that take a union here and below.
             for i in (0..w).rev() {
                 // No lower parent: the cell keeps the first scan's empty set.
-                if free(r + i) && mask[i] != 0 {
+                if mask[i] != 0 {
                     c.pass_mask(r + i, &lo, mask[i], false, &mut scratch);
                 }
             }
@@ -286,11 +288,8 @@ impl Contacts {
             parent_masks(&value, r, w, &up, &mut mask);
             for (i, &m) in mask.iter().enumerate() {
                 let p = r + i;
-                if !free(p) {
-                    first[i] = p as u32;
-                    continue;
-                }
-                // No upper parent: the union of the cell's own set alone leaves it as it is.
+                // No upper parent: the union of the cell's own set alone leaves it as it is
+                // (an obstacle's entry is itself).
                 // The new entry as returned, not reloaded from the store just made.
                 let cv = if m != 0 { c.pass_mask(p, &up, m, true, &mut scratch) } else { c.ct[p] };
                 first[i] = if cv & FLAG == 0 { cv } else { c.pool[(cv & !FLAG) as usize + 1] };

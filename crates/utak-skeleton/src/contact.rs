@@ -308,8 +308,7 @@ impl Contacts {
         if mask.count_ones() <= 2 {
             // One or two parents (nearly every union on the benchmark room; eight in ten have
             // one): when their entries and the cell's own, leaving out empty ones, are all
-            // the same, that entry is the union. A pooled set is then shared, not copied:
-            // the pool is append-only, its sets never change.
+            // the same, that entry is the union (as in `union_into`, without its loop).
             let at = |k: u32| (p as isize + offs[k as usize]) as usize;
             let (a, b) = (self.ct[at(mask.trailing_zeros())], self.ct[at(7 - mask.leading_zeros())]);
             let own = if keep { self.ct[p] } else { EMPTY };
@@ -369,7 +368,7 @@ impl Contacts {
     }
 
     /// The union of the contacts of `parents` (and of `p`'s own when `keep`) into `p`, with
-    /// a fast path for the common case of one contact shared by all (no set is built); `p`'s
+    /// a fast path for the common case of one entry shared by all (no set is built); `p`'s
     /// new raw entry.
     #[inline(always)]
     fn union_into(&mut self, p: usize, parents: impl Iterator<Item = usize> + Clone, keep: bool, scratch: &mut Vec<u32>) -> u32 {
@@ -377,12 +376,14 @@ impl Contacts {
         let cells = own.into_iter().chain(parents);
         let mut first = EMPTY;
         let mut multi = false;
+        // Equal entries are one set, a pooled one included (shared, not copied: the pool is
+        // append-only, its sets never change).
         for q in cells.clone() {
             let v = self.ct[q];
             if v == EMPTY {
                 continue;
             }
-            if v & FLAG != 0 || (first != EMPTY && v != first) {
+            if first != EMPTY && v != first {
                 multi = true;
                 break;
             }

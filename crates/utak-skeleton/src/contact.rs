@@ -288,9 +288,9 @@ impl Contacts {
             parent_masks(&value, r, w, &up, &mut mask);
             for (i, &m) in mask.iter().enumerate() {
                 let p = r + i;
-                // No upper parent: the union of the cell's own set alone leaves it as it is
-                // (an obstacle's entry is itself).
-                // The new entry as returned, not reloaded from the store just made.
+                // No upper parent (never on an obstacle): the union of the cell's own set
+                // alone leaves it as it is, so its entry is read (an obstacle's is itself);
+                // else the union's new entry as returned, not reloaded from the store just made.
                 let cv = if m != 0 { c.pass_mask(p, &up, m, true, &mut scratch) } else { c.ct[p] };
                 first[i] = if cv & FLAG == 0 { cv } else { c.pool[(cv & !FLAG) as usize + 1] };
             }

@@ -92,7 +92,9 @@ pub struct Options {
     pub connectivity: Connectivity,
     /// The ridge definition.
     pub algorithm: Algorithm,
-    /// Use the data-parallel variant (V.2.6); the result is identical.
+    /// Use the data-parallel variant (V.2.6); the result is identical. The thesis's parallel
+    /// algorithm, not a faster path: it does far more work than the serial raster scans
+    /// (about 20x slower on two cores, BENCHMARKS.md).
     pub parallel: bool,
 }
 

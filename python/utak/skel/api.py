@@ -257,7 +257,9 @@ def skeleton(
         points) or SKEL-3 (SKEL-2 plus ridge points constructed between HV-adjacent cells
         whose contact sets are not neighbourly).
     parallel : bool
-        Use the data-parallel wavefront variant (V.2.6); the result is identical.
+        Use the data-parallel wavefront variant (V.2.6); the result is identical. It is the
+        thesis's parallel algorithm, not a faster path: it does far more work than the
+        serial raster scans and is about 20x slower on two cores (BENCHMARKS.md).
     without_steps : float, optional
         A bay size (cells): leave out the *step points* (ridge points whose contacts all
         lie on one object within the bay of each other, V.2.7's first rule on one point)

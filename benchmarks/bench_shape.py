@@ -17,12 +17,20 @@ Prints one markdown table (the "## SHAPE" section of BENCHMARKS.md).
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import sys
 import time
 from pathlib import Path
 
-import numpy as np
+# numpy's BLAS threads, which nothing timed here uses, spin idle after any BLAS call and took
+# the second core from the planner's build, which works on two threads (holes and cuts, the
+# skeleton's buffers mapped ahead): the 4096^2 build moved between 0.49 and 0.85 s from run
+# to run, and holds at 0.47-0.48 s with one BLAS thread. Set before numpy is imported.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "python"))
 from test_shape_scenes import clutter  # noqa: E402

@@ -26,7 +26,7 @@ from pathlib import Path
 # numpy's BLAS threads, which nothing timed here uses, spin idle after any BLAS call and took
 # the second core from the planner's build, which works on two threads (holes and cuts, the
 # skeleton's buffers mapped ahead): the 4096^2 build moved between 0.49 and 0.85 s from run
-# to run, and holds at 0.47-0.48 s with one BLAS thread. Set before numpy is imported.
+# to run, and held at 0.47-0.51 s with one BLAS thread. Set before numpy is imported.
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 

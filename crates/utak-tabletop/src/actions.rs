@@ -81,7 +81,7 @@ impl Tabletop {
         Ok(ActionResult { action: Action::Slide, intended: d, achieved: a.copysign(d), direction: dir, response, object: None })
     }
 
-    fn point_contact(&self, p: P2, u: P2, d: f64, held: u16) -> Option<f64> {
+    pub(crate) fn point_contact(&self, p: P2, u: P2, d: f64, held: u16) -> Option<f64> {
         match self.cfg.mode {
             Mode::Digital | Mode::Thesis1979 => {
                 self.point_contact_digital(p, u, d, Ignore { code: held, own: crate::digital::square_of(p) })
@@ -180,21 +180,7 @@ impl Tabletop {
         };
         let u = direction(dir) * d.signum();
         let dist = d.abs();
-        let code = k as u16 + 2;
-        let (obj, pt) = match self.cfg.mode {
-            Mode::Digital | Mode::Thesis1979 => {
-                let ign = Ignore { code, own: self.utak_square() };
-                (self.body_translate_digital(k, u, dist, ign), self.point_contact(self.utak, u, dist, code))
-            }
-            Mode::Exact | Mode::Focus => {
-                (self.body_translate_exact(k, u, dist), self.point_contact_exact(self.utak, u, dist, Some(k)))
-            }
-        };
-        let contact = match (obj, pt) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
-        };
-        let (a, response) = halted(dist, contact, self.cfg.epsilon);
+        let (a, response) = halted(dist, self.sum_translate_contact(k, u, dist), self.cfg.epsilon);
         if a > 0.0 {
             let v = u * a;
             self.utak = self.utak + v;
@@ -214,19 +200,7 @@ impl Tabletop {
         };
         let pivot = self.utak;
         let cw = phi >= 0.0;
-        let amount = phi.abs();
-        let (a, response) = if self.cfg.mode == Mode::Thesis1979 {
-            self.thesis1979_turn(k, pivot, amount, cw)
-        } else {
-            let contact = if self.cfg.mode.is_cartesian() {
-                self.body_rotate_exact(k, pivot, amount, cw)
-            } else {
-                let ign = Ignore { code: k as u16 + 2, own: self.utak_square() };
-                self.body_rotate_digital(k, pivot, amount, cw, ign)
-            };
-            let r_max = self.bodies[k].current().iter().map(|&v| (v - pivot).norm()).fold(0.0, f64::max);
-            halted(amount, contact.filter(|&c| c <= amount), self.cfg.epsilon / r_max.max(1e-12))
-        };
+        let (a, response) = self.sum_turn_halt(k, phi.abs(), cw);
         if a > 0.0 {
             let signed = if cw { a } else { -a };
             self.bodies[k].turn_about(pivot, signed);
@@ -241,6 +215,41 @@ impl Tabletop {
             response,
             object: Some(k),
         })
+    }
+
+    /// The first contact of the sum object (held body `k` and Utak at his position)
+    /// translating along unit `u`, within `dist`: the earlier of the body's and Utak's point's.
+    pub(crate) fn sum_translate_contact(&self, k: usize, u: P2, dist: f64) -> Option<f64> {
+        let code = k as u16 + 2;
+        let (obj, pt) = match self.cfg.mode {
+            Mode::Digital | Mode::Thesis1979 => {
+                let ign = Ignore { code, own: self.utak_square() };
+                (self.body_translate_digital(k, u, dist, ign), self.point_contact(self.utak, u, dist, code))
+            }
+            Mode::Exact | Mode::Focus => {
+                (self.body_translate_exact(k, u, dist), self.point_contact_exact(self.utak, u, dist, Some(k)))
+            }
+        };
+        match (obj, pt) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+
+    /// Where a turn of the sum object by `amount >= 0` about Utak halts, in the mode's way.
+    pub(crate) fn sum_turn_halt(&self, k: usize, amount: f64, cw: bool) -> (f64, Response) {
+        let pivot = self.utak;
+        if self.cfg.mode == Mode::Thesis1979 {
+            return self.thesis1979_turn(k, pivot, amount, cw);
+        }
+        let contact = if self.cfg.mode.is_cartesian() {
+            self.body_rotate_exact(k, pivot, amount, cw)
+        } else {
+            let ign = Ignore { code: k as u16 + 2, own: self.utak_square() };
+            self.body_rotate_digital(k, pivot, amount, cw, ign)
+        };
+        let r_max = self.bodies[k].current().iter().map(|&v| (v - pivot).norm()).fold(0.0, f64::max);
+        halted(amount, contact.filter(|&c| c <= amount), self.cfg.epsilon / r_max.max(1e-12))
     }
 
     /// The turn the thesis implemented (III.1.1, "the second method"): test positions every

@@ -71,6 +71,12 @@ impl Body {
         self.theta
     }
 
+    /// The point the base turns about: the mean of the base's vertices. The body's reference
+    /// point lies at `centre() + offset()`.
+    pub fn centre(&self) -> P2 {
+        self.centre
+    }
+
     /// Translation applied to the rotated base.
     pub fn offset(&self) -> P2 {
         self.offset

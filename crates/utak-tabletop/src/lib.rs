@@ -19,6 +19,7 @@ pub mod body;
 pub mod contact;
 pub mod digital;
 pub mod geom;
+pub mod probe;
 pub mod scenes;
 pub mod senses;
 mod sweep;

@@ -6,12 +6,14 @@ PPA (the perceive-plan-act controller). See the README and ``docs/glossary.md``.
 
 from utak import shape
 from utak._core import ActionResult, RetinalImpression, __version__
+from utak.errors import PlanError
 from utak.skel import Skeleton, skeleton
 from utak.tabletop import Tabletop
 from utak.world import World, WorldError, WorldObject
 
 __all__ = [
     "ActionResult",
+    "PlanError",
     "RetinalImpression",
     "Skeleton",
     "Tabletop",

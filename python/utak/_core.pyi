@@ -265,3 +265,14 @@ def shape_shortest_distance(
 def shape_voronoi(
     points: npt.NDArray[np.float64], bounds: tuple[float, float, float, float], resolution: float
 ) -> tuple[npt.NDArray[np.uint32], npt.NDArray[np.bool_], list[tuple[int, int]]]: ...
+
+# -- object moving (utak-moving) ------------------------------------------------------------
+def plan_move_core(
+    core: Tabletop,
+    k: int,
+    region: list[tuple[float, float]] | None = None,
+    pose: tuple[float, float, float] | None = None,
+    timeout: float | None = None,
+    max_expansions: int | None = None,
+    regrasp: bool = True,
+) -> tuple[str | None, list[tuple[str, list[float]]], float, int, float, int, float, float]: ...

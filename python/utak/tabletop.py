@@ -29,7 +29,7 @@ class UtakView:
 
 class ObjectView:
     """A live view of one object: ``name``, ``colour``, ``movable``, ``polygon`` (current
-    Cartesian representation, (n, 2)), ``base``, ``theta`` and ``squares``."""
+    Cartesian representation, (n, 2)), ``base``, ``theta``, ``pose`` and ``squares``."""
 
     __slots__ = ("_t", "_k", "name", "colour", "movable")
 
@@ -49,6 +49,13 @@ class ObjectView:
     @property
     def theta(self) -> float:
         return self._t.object_theta(self._k)
+
+    @property
+    def pose(self) -> tuple[float, float, float]:
+        """``(x, y, theta)``: the mean of the vertices and the clockwise rotation from
+        the world file's polygon (the pose a goal of :func:`utak.shape.plan_move` names)."""
+        x, y = self.polygon.mean(axis=0)
+        return float(x), float(y), self.theta
 
     @property
     def squares(self) -> list[tuple[int, int]]:

@@ -67,10 +67,10 @@ impl Default for Options {
             levels: vec![(0.5, 72), (0.25, 144), (0.125, 360)],
             max_expansions: 400_000,
             timeout: None,
-            weight: 2.0,
+            weight: 3.0,
             regrasp: true,
             regrasp_cost: 4.0,
-            max_grasps: 12,
+            max_grasps: 8,
         }
     }
 }

@@ -3,6 +3,7 @@
 //! One file per topic, each with a `register` function; nothing here computes anything.
 use pyo3::prelude::*;
 
+mod moving;
 mod senses;
 mod shape;
 mod skeleton;
@@ -15,5 +16,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     senses::register(m)?;
     skeleton::register(m)?;
     shape::register(m)?;
+    moving::register(m)?;
     Ok(())
 }

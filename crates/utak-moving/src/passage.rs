@@ -13,7 +13,7 @@ use crate::goal::{Goal, Ord64};
 use crate::MoveError;
 
 /// Spacing of the clearance lattice.
-const S: f64 = 0.25;
+const S: f64 = 0.1;
 
 /// The narrowest place on the widest way the object's disc can take to the goal.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,2 +1,3 @@
 mod common;
+mod scenes;
 mod worlds;

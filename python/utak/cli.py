@@ -10,7 +10,7 @@ import importlib
 import sys
 
 # Each name is a module utak.commands.<name> with ``add_parser(subparsers)`` and ``run(args)``.
-COMMANDS = ("demo", "repl", "render", "skeleton", "path", "run")
+COMMANDS = ("demo", "repl", "render", "skeleton", "path", "move", "run")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -56,6 +56,60 @@ class MovePlan:
     def __len__(self) -> int:
         return len(self.actions)
 
+    def frames(self, t: Tabletop, goal: Any = None, scale: int = 8) -> list[Any]:
+        """Pictures of the plan carried out on a copy of ``t``: the start, then one frame per
+        action, each with the object's trail so far (its outline after every earlier action),
+        the grasp points (green rings) and, if given, the goal region (green outline).
+
+        Examples
+        --------
+        >>> import utak
+        >>> t = utak.Tabletop(3)
+        >>> plan = utak.shape.plan_move(t, "square", [(30, 30), (39.5, 30), (39.5, 39.5), (30, 39.5)])
+        >>> len(plan.frames(t, scale=2)) == len(plan) + 1
+        True
+        """
+        from PIL import ImageDraw
+
+        from utak.render import letter_rgb, render
+
+        run = t.copy()
+        names = [n for n, o in run.objects.items() if o.movable]
+        h = run.size[1]
+        trail: list[list[tuple[float, float]]] = []
+        holds: list[tuple[float, float]] = []
+        region = None if goal is None else _goal(t, goal)[0]
+
+        def px(x: float, y: float) -> tuple[float, float]:
+            return (x * scale, (h - y) * scale)
+
+        def frame(caption: str) -> Any:
+            im = render(run, scale, fields=False, caption=caption)
+            d = ImageDraw.Draw(im)
+            if region:
+                d.polygon([px(x, y) for x, y in region], outline=(0, 150, 60), width=2)
+            for poly in trail:
+                d.polygon([px(x, y) for x, y in poly], outline=(150, 150, 150))
+            for x, y in holds:
+                cx, cy = px(x, y)
+                r = max(3.0, scale * 0.6)
+                d.ellipse((cx - r, cy - r, cx + r, cy + r), outline=(0, 150, 60), width=2)
+            return im
+
+        moved = [n for n in names]
+        out = [frame("start")]
+        for verb, *args in self.actions:
+            before = {n: run.objects[n].polygon.tolist() for n in moved}
+            r = getattr(run, verb)(*args)
+            if verb == "hold":
+                holds.append(run.position)
+            for n in moved:
+                if run.objects[n].polygon.tolist() != before[n]:
+                    trail.append([tuple(p) for p in before[n]])
+            shown = ", ".join(f"{a:.3f}" for a in args)
+            out.append(frame(f"({verb.upper()} {shown}) {r.response}"))
+        return out
+
 
 def _goal(t: Tabletop, goal: Any) -> tuple[list[tuple[float, float]] | None, tuple[float, float, float] | None]:
     try:

@@ -1,3 +1,4 @@
+#![allow(dead_code)] // shared by the tests and the examples; each uses part of it
 //! Worlds for the object-moving tests, built by hand as the predefined world files are.
 
 use utak_tabletop::geom::P2;

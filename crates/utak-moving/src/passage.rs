@@ -92,6 +92,15 @@ impl Clearance {
         let reach = cap.ceil() as i64 + 1;
         let cartesian = t.config().mode.is_cartesian();
         let others: Vec<&[P2]> = t.bodies().iter().enumerate().filter(|&(m, _)| m != k).map(|(_, b)| b.current()).collect();
+        // The obstacles' squares, padded by `reach` squares of verge (off the TABLE is verge).
+        let (tw, th) = (t.width() as i64, t.height() as i64);
+        let pw = tw + 2 * reach;
+        let mut occ = vec![true; (pw * (th + 2 * reach)) as usize];
+        for j in 0..th {
+            for i in 0..tw {
+                occ[((j + reach) * pw + i + reach) as usize] = t.occupied(i, j) && t.object_at(i, j) != Some(k);
+            }
+        }
         for b in 0..ny {
             for a in 0..nx {
                 let q = P2::new((a as f64 + 0.5) * S, (b as f64 + 0.5) * S);
@@ -109,7 +118,7 @@ impl Clearance {
                     let (qi, qj) = (q.x.floor() as i64, q.y.floor() as i64);
                     for j in qj - reach..=qj + reach {
                         for i in qi - reach..=qi + reach {
-                            if t.occupied(i, j) && t.object_at(i, j) != Some(k) {
+                            if occ[((j + reach) * pw + i + reach) as usize] {
                                 let ex = (i as f64 - q.x).max(q.x - (i + 1) as f64).max(0.0);
                                 let ey = (j as f64 - q.y).max(q.y - (j + 1) as f64).max(0.0);
                                 d = d.min((ex * ex + ey * ey).sqrt());

@@ -74,7 +74,7 @@ class MovePlan:
         from utak.render import letter_rgb, render
 
         run = t.copy()
-        names = [n for n, o in run.objects.items() if o.movable]
+        moved = [n for n, o in run.objects.items() if o.movable]
         h = run.size[1]
         trail: list[list[tuple[float, float]]] = []
         holds: list[tuple[float, float]] = []
@@ -96,7 +96,6 @@ class MovePlan:
                 d.ellipse((cx - r, cy - r, cx + r, cy + r), outline=(0, 150, 60), width=2)
             return im
 
-        moved = [n for n in names]
         out = [frame("start")]
         for verb, *args in self.actions:
             before = {n: run.objects[n].polygon.tolist() for n in moved}

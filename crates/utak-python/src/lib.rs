@@ -4,6 +4,7 @@
 use pyo3::prelude::*;
 
 mod moving;
+mod ppa;
 mod senses;
 mod shape;
 mod skeleton;
@@ -17,5 +18,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     skeleton::register(m)?;
     shape::register(m)?;
     moving::register(m)?;
+    ppa::register(m)?;
     Ok(())
 }

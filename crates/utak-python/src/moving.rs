@@ -20,7 +20,16 @@ fn action(s: &Step) -> Action {
 
 /// `(message, actions, length, grasps, walk, expanded, step, dtheta)`: a plan when the
 /// message is None; otherwise why there is none (the Python layer raises `utak.shape.NoPlan`).
-type Answer = (Option<String>, Vec<Action>, f64, usize, f64, usize, f64, f64);
+type Answer = (
+    Option<String>,
+    Vec<Action>,
+    f64,
+    usize,
+    f64,
+    usize,
+    f64,
+    f64,
+);
 
 /// `plan_move(core, object_index, region, pose, timeout, max_expansions, regrasp)`: exactly one
 /// of `region` (a list of (x, y)) and `pose` ((x, y, theta)) is given.
@@ -42,7 +51,11 @@ fn plan_move_core(
         (None, Some((x, y, theta))) => Goal::Pose { x, y, theta },
         _ => return Err(PyValueError::new_err("goal: give a region or a pose")),
     };
-    let mut opts = Options { timeout, regrasp, ..Options::default() };
+    let mut opts = Options {
+        timeout,
+        regrasp,
+        ..Options::default()
+    };
     if let Some(m) = max_expansions {
         opts.max_expansions = m;
     }

@@ -34,7 +34,10 @@ impl PyRetinalImpression {
         }
         let mut l = [0u8; FIELDS];
         l.copy_from_slice(&levels);
-        Ok(PyRetinalImpression { inner: RetinalImpression { levels: l }, centre })
+        Ok(PyRetinalImpression {
+            inner: RetinalImpression { levels: l },
+            centre,
+        })
     }
 
     /// The impression of an occupancy window: bool (32, 32), `window[j, i]` true when the
@@ -52,9 +55,15 @@ impl PyRetinalImpression {
         }
         let mut rows: Window = [0; WINDOW];
         for (row, line) in rows.iter_mut().zip(v.rows()) {
-            *row = line.iter().enumerate().fold(0u32, |acc, (a, &occ)| acc | (occ as u32) << a);
+            *row = line
+                .iter()
+                .enumerate()
+                .fold(0u32, |acc, (a, &occ)| acc | (occ as u32) << a);
         }
-        Ok(PyRetinalImpression { inner: RetinalImpression::from_window(&rows), centre })
+        Ok(PyRetinalImpression {
+            inner: RetinalImpression::from_window(&rows),
+            centre,
+        })
     }
 
     /// Graylevels of the 160 fields, uint8 (160,), in `fields` order.
@@ -99,7 +108,13 @@ impl PyRetinalImpression {
     fn __hash__(&self) -> u64 {
         // FNV-1a over the levels and centre: deterministic across runs.
         let mut h: u64 = 0xcbf29ce484222325;
-        let bytes = self.inner.levels.iter().copied().chain(self.centre.0.to_le_bytes()).chain(self.centre.1.to_le_bytes());
+        let bytes = self
+            .inner
+            .levels
+            .iter()
+            .copied()
+            .chain(self.centre.0.to_le_bytes())
+            .chain(self.centre.1.to_le_bytes());
         for b in bytes {
             h ^= b as u64;
             h = h.wrapping_mul(0x100000001b3);
@@ -108,14 +123,25 @@ impl PyRetinalImpression {
     }
 
     fn __repr__(&self) -> String {
-        let fovea: String = self.inner.levels[..64].iter().map(|g| char::from(b'0' + g)).collect();
-        format!("RetinalImpression(centre={:?}, fovea={fovea:?}, ...)", self.centre)
+        let fovea: String = self.inner.levels[..64]
+            .iter()
+            .map(|g| char::from(b'0' + g))
+            .collect();
+        format!(
+            "RetinalImpression(centre={:?}, fovea={fovea:?}, ...)",
+            self.centre
+        )
     }
 
     #[allow(clippy::type_complexity)]
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (Vec<u8>, (i64, i64)))> {
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Vec<u8>, (i64, i64)))> {
         let me = slf.get();
-        Ok((slf.get_type().into_any(), (me.inner.levels.to_vec(), me.centre)))
+        Ok((
+            slf.get_type().into_any(),
+            (me.inner.levels.to_vec(), me.centre),
+        ))
     }
 }
 
@@ -142,18 +168,28 @@ fn retinal_fields(py: Python<'_>) -> Bound<'_, PyArray2<i64>> {
 impl crate::tabletop::PyTabletop {
     /// Utak's retinal impression (his own square counts as occupied; off the TABLE is verge).
     fn retina(&self) -> PyRetinalImpression {
-        PyRetinalImpression { inner: self.inner.retina(), centre: self.inner.utak_square() }
+        PyRetinalImpression {
+            inner: self.inner.retina(),
+            centre: self.inner.utak_square(),
+        }
     }
 
     /// The retinal impression Utak would receive with his square at (i, j), the rest of the
     /// TABLE as it is now.
     fn retina_at(&self, i: i64, j: i64) -> PyRetinalImpression {
-        PyRetinalImpression { inner: self.inner.retina_at(i, j), centre: (i, j) }
+        PyRetinalImpression {
+            inner: self.inner.retina_at(i, j),
+            centre: (i, j),
+        }
     }
 
     /// Utak's tactile impression: 8 one-letter colours, N NE E SE S SW W NW.
     fn tactile(&self) -> Vec<String> {
-        self.inner.tactile().iter().map(|&c| char::from(c).to_string()).collect()
+        self.inner
+            .tactile()
+            .iter()
+            .map(|&c| char::from(c).to_string())
+            .collect()
     }
 }
 

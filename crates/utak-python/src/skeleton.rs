@@ -2,7 +2,9 @@
 //! `SkeletonCore` it returns. The public Python front is `utak.skel`.
 use std::sync::Arc;
 
-use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
+use numpy::{
+    PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods,
+};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use utak_skeleton::grid::{Connectivity, Grid};
@@ -67,12 +69,18 @@ fn skeleton_compute(
         }
     }
     .map_err(|e| PyValueError::new_err(format!("image: {e}")))?;
-    let o = Options { connectivity: conn, algorithm: alg, parallel };
+    let o = Options {
+        connectivity: conn,
+        algorithm: alg,
+        parallel,
+    };
     let sk = py.detach(move || match without_steps {
         Some(b) => Skeleton::compute_without_steps(grid, o, b),
         None => Skeleton::compute(grid, o),
     });
-    Ok(PySkeleton { inner: Arc::new(sk) })
+    Ok(PySkeleton {
+        inner: Arc::new(sk),
+    })
 }
 
 #[pymethods]
@@ -133,7 +141,11 @@ impl PySkeleton {
     fn contacts<'py>(
         &self,
         py: Python<'py>,
-    ) -> (Bound<'py, PyArray1<i64>>, Bound<'py, PyArray2<i64>>, Bound<'py, PyArray1<i32>>) {
+    ) -> (
+        Bound<'py, PyArray1<i64>>,
+        Bound<'py, PyArray2<i64>>,
+        Bound<'py, PyArray1<i32>>,
+    ) {
         let sk = &self.inner;
         let g = &sk.grid;
         let mut off = vec![0i64];
@@ -150,7 +162,11 @@ impl PySkeleton {
             off.push(obj.len() as i64);
         }
         let m = obj.len();
-        (PyArray1::from_vec(py, off), array2(py, m, 2, pts), PyArray1::from_vec(py, obj))
+        (
+            PyArray1::from_vec(py, off),
+            array2(py, m, 2, pts),
+            PyArray1::from_vec(py, obj),
+        )
     }
 
     /// The skeletal graph: pos (n, 2), quench (n,), kind uint8 (n,), edges int64 (m, 2),
@@ -173,7 +189,12 @@ impl PySkeleton {
             array2(py, n, 2, g.pos.iter().flatten().copied().collect()),
             PyArray1::from_slice(py, &g.quench),
             PyArray1::from_slice(py, &g.kind),
-            array2(py, m, 2, g.edges.iter().flatten().map(|&x| x as i64).collect()),
+            array2(
+                py,
+                m,
+                2,
+                g.edges.iter().flatten().map(|&x| x as i64).collect(),
+            ),
             PyArray1::from_slice(py, &g.length),
         )
     }
@@ -211,7 +232,12 @@ impl PySkeleton {
         }
         (
             PyArray1::from_vec(py, i64s(&pg.vertices)),
-            array2(py, e, 2, pg.edges.iter().flatten().map(|&x| x as i64).collect()),
+            array2(
+                py,
+                e,
+                2,
+                pg.edges.iter().flatten().map(|&x| x as i64).collect(),
+            ),
             PyArray1::from_slice(py, &pg.length),
             PyArray1::from_vec(py, i64s(&pg.chain_start)),
             PyArray1::from_vec(py, i64s(&pg.chain)),
@@ -237,7 +263,9 @@ impl PySkeleton {
             sk.set_graphs(graph, pathgraph);
             sk
         });
-        Ok(PySkeleton { inner: Arc::new(sk) })
+        Ok(PySkeleton {
+            inner: Arc::new(sk),
+        })
     }
 
     /// Number of holes of the free region.

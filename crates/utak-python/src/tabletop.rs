@@ -17,7 +17,10 @@ pub(crate) enum Dir {
 pub(crate) fn compass(word: &str) -> Option<f64> {
     const WORDS: [&str; 8] = ["N", "NE", "E", "SE", "S", "SW", "W", "NW"];
     let up = word.trim().to_ascii_uppercase();
-    WORDS.iter().position(|w| *w == up).map(|k| k as f64 * std::f64::consts::FRAC_PI_4)
+    WORDS
+        .iter()
+        .position(|w| *w == up)
+        .map(|k| k as f64 * std::f64::consts::FRAC_PI_4)
 }
 
 impl Dir {
@@ -127,14 +130,29 @@ fn world_spec(
                 })
             }
         };
-        objs.push(ObjectSpec { name, colour: c, movable, polygon: points(polygon) });
+        objs.push(ObjectSpec {
+            name,
+            colour: c,
+            movable,
+            polygon: points(polygon),
+        });
     }
-    Ok(WorldSpec { width: size.0, height: size.1, verge: points(verge), objects: objs, utak: P2::new(utak.0, utak.1), heading })
+    Ok(WorldSpec {
+        width: size.0,
+        height: size.1,
+        verge: points(verge),
+        objects: objs,
+        utak: P2::new(utak.0, utak.1),
+        heading,
+    })
 }
 
 impl PyTabletop {
     fn result(&self, r: ActionResult) -> PyActionResult {
-        PyActionResult { object: r.object.map(|k| self.inner.bodies()[k].name.clone()), inner: r }
+        PyActionResult {
+            object: r.object.map(|k| self.inner.bodies()[k].name.clone()),
+            inner: r,
+        }
     }
 }
 
@@ -161,15 +179,27 @@ impl PyTabletop {
         focus_levels: u32,
     ) -> PyResult<Self> {
         let mode = Mode::parse(mode).ok_or_else(|| {
-            PyValueError::new_err(format!("mode {mode:?} is not one of 'digital', 'thesis1979', 'exact', 'focus'"))
+            PyValueError::new_err(format!(
+                "mode {mode:?} is not one of 'digital', 'thesis1979', 'exact', 'focus'"
+            ))
         })?;
         if focus_levels > 30 {
-            return Err(PyValueError::new_err(format!("focus_levels {focus_levels} must be at most 30")));
+            return Err(PyValueError::new_err(format!(
+                "focus_levels {focus_levels} must be at most 30"
+            )));
         }
         let spec = world_spec(size, verge, objects, utak, heading)
             .map_err(|e| PyValueError::new_err(e.to_string()))?;
-        let cfg = Config { mode, epsilon, min_gap, strict_grasp, focus_levels };
-        Tabletop::new(&spec, cfg).map(|inner| PyTabletop { inner }).map_err(err)
+        let cfg = Config {
+            mode,
+            epsilon,
+            min_gap,
+            strict_grasp,
+            focus_levels,
+        };
+        Tabletop::new(&spec, cfg)
+            .map(|inner| PyTabletop { inner })
+            .map_err(err)
     }
 
     /// Slide free Utak `distance` along `direction` (radians clockwise from north or a compass
@@ -189,7 +219,9 @@ impl PyTabletop {
             Some(Dir::Radians(r)) => Grasp::Direction(r),
             Some(Dir::Word(w)) => match compass(&w) {
                 Some(r) => Grasp::Direction(r),
-                None if w.len() == 1 && w.as_bytes()[0].is_ascii_uppercase() => Grasp::Colour(w.as_bytes()[0]),
+                None if w.len() == 1 && w.as_bytes()[0].is_ascii_uppercase() => {
+                    Grasp::Colour(w.as_bytes()[0])
+                }
                 None => {
                     return Err(PyValueError::new_err(format!(
                         "hold: {w:?} is neither a compass word nor a colour letter A-Z"
@@ -233,7 +265,8 @@ impl PyTabletop {
         let arr = PyArray2::<u8>::zeros(py, [h, w], false);
         {
             let mut rw = arr.readwrite();
-            self.inner.fill_table(rw.as_slice_mut().expect("fresh array is contiguous"));
+            self.inner
+                .fill_table(rw.as_slice_mut().expect("fresh array is contiguous"));
         }
         arr
     }
@@ -257,7 +290,9 @@ impl PyTabletop {
     /// Name of the held object, or None.
     #[getter]
     fn holding(&self) -> Option<String> {
-        self.inner.holding().map(|k| self.inner.bodies()[k].name.clone())
+        self.inner
+            .holding()
+            .map(|k| self.inner.bodies()[k].name.clone())
     }
     /// Collision mode.
     #[getter]
@@ -287,33 +322,57 @@ impl PyTabletop {
 
     /// (name, colour, movable) of object `k`.
     fn object_info(&self, k: usize) -> PyResult<(String, String, bool)> {
-        let b = self.inner.bodies().get(k).ok_or_else(|| PyValueError::new_err(format!("no object #{k}")))?;
+        let b = self
+            .inner
+            .bodies()
+            .get(k)
+            .ok_or_else(|| PyValueError::new_err(format!("no object #{k}")))?;
         Ok((b.name.clone(), (b.colour as char).to_string(), b.movable))
     }
 
     /// Current polygon of object `k` as float64 (n, 2).
-    fn object_polygon<'py>(&self, py: Python<'py>, k: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let b = self.inner.bodies().get(k).ok_or_else(|| PyValueError::new_err(format!("no object #{k}")))?;
+    fn object_polygon<'py>(
+        &self,
+        py: Python<'py>,
+        k: usize,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let b = self
+            .inner
+            .bodies()
+            .get(k)
+            .ok_or_else(|| PyValueError::new_err(format!("no object #{k}")))?;
         let rows: Vec<Vec<f64>> = b.current().iter().map(|p| vec![p.x, p.y]).collect();
         PyArray2::from_vec2(py, &rows).map_err(err)
     }
 
     /// Base polygon of object `k` (counter-clockwise) as float64 (n, 2).
     fn object_base<'py>(&self, py: Python<'py>, k: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let b = self.inner.bodies().get(k).ok_or_else(|| PyValueError::new_err(format!("no object #{k}")))?;
+        let b = self
+            .inner
+            .bodies()
+            .get(k)
+            .ok_or_else(|| PyValueError::new_err(format!("no object #{k}")))?;
         let rows: Vec<Vec<f64>> = b.base().iter().map(|p| vec![p.x, p.y]).collect();
         PyArray2::from_vec2(py, &rows).map_err(err)
     }
 
     /// Total rotation of object `k` from its base (radians clockwise).
     fn object_theta(&self, k: usize) -> PyResult<f64> {
-        let b = self.inner.bodies().get(k).ok_or_else(|| PyValueError::new_err(format!("no object #{k}")))?;
+        let b = self
+            .inner
+            .bodies()
+            .get(k)
+            .ok_or_else(|| PyValueError::new_err(format!("no object #{k}")))?;
         Ok(b.theta())
     }
 
     /// Squares (i, j) of object `k`'s digital representation.
     fn object_squares(&self, k: usize) -> PyResult<Vec<(usize, usize)>> {
-        let b = self.inner.bodies().get(k).ok_or_else(|| PyValueError::new_err(format!("no object #{k}")))?;
+        let b = self
+            .inner
+            .bodies()
+            .get(k)
+            .ok_or_else(|| PyValueError::new_err(format!("no object #{k}")))?;
         Ok(b.squares(self.inner.width()))
     }
 
@@ -343,17 +402,26 @@ impl PyTabletop {
     fn focus_contact(&self, distance: f64, direction: Dir) -> PyResult<Option<f64>> {
         let d = direction.radians("focus_contact")?;
         if !distance.is_finite() {
-            return Err(PyValueError::new_err("focus_contact: distance must be finite"));
+            return Err(PyValueError::new_err(
+                "focus_contact: distance must be finite",
+            ));
         }
         let u = utak_tabletop::geom::direction(d) * distance.signum();
-        Ok(self.inner.focus_contact(self.inner.utak(), u, distance.abs(), self.inner.holding()))
+        Ok(self
+            .inner
+            .focus_contact(self.inner.utak(), u, distance.abs(), self.inner.holding()))
     }
 
     /// The movable state `(position, heading, holding index, [(theta, dx, dy), ...])`.
     #[allow(clippy::type_complexity)]
     fn poses(&self) -> ((f64, f64), f64, Option<usize>, Vec<(f64, f64, f64)>) {
         let (p, h, k, poses) = self.inner.poses();
-        ((p.x, p.y), h, k, poses.into_iter().map(|(t, o)| (t, o.x, o.y)).collect())
+        (
+            (p.x, p.y),
+            h,
+            k,
+            poses.into_iter().map(|(t, o)| (t, o.x, o.y)).collect(),
+        )
     }
 
     /// Restore a state saved by `poses()`; refused (ValueError, nothing changed) if it does
@@ -365,7 +433,10 @@ impl PyTabletop {
         holding: Option<usize>,
         poses: Vec<(f64, f64, f64)>,
     ) -> PyResult<()> {
-        let poses: Vec<(f64, P2)> = poses.into_iter().map(|(t, x, y)| (t, P2::new(x, y))).collect();
+        let poses: Vec<(f64, P2)> = poses
+            .into_iter()
+            .map(|(t, x, y)| (t, P2::new(x, y)))
+            .collect();
         self.inner
             .restore(P2::new(position.0, position.1), heading, holding, &poses)
             .map_err(|e| PyValueError::new_err(format!("restore: {e}")))
@@ -398,21 +469,33 @@ fn validate_world(
         Ok(spec) => spec,
         Err(e) => return Some((e.object, e.field, e.message)),
     };
-    Tabletop::new(&spec, Config::default()).err().map(|e| (e.object, e.field, e.message))
+    Tabletop::new(&spec, Config::default())
+        .err()
+        .map(|e| (e.object, e.field, e.message))
 }
 
 /// A seeded cluttered room (`size` x `size`, `count` rectangles and L-shapes) as a
 /// `utak-world/1` dict, for benchmarks and stress tests.
 #[pyfunction]
-fn scene_cluttered<'py>(py: Python<'py>, size: usize, count: usize, seed: u64) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+fn scene_cluttered<'py>(
+    py: Python<'py>,
+    size: usize,
+    count: usize,
+    seed: u64,
+) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
     if !(16..=16384).contains(&size) {
-        return Err(PyValueError::new_err(format!("scene_cluttered: size {size} must be in 16..=16384")));
+        return Err(PyValueError::new_err(format!(
+            "scene_cluttered: size {size} must be in 16..=16384"
+        )));
     }
     let w = utak_tabletop::scenes::cluttered(size, count, seed);
     let d = pyo3::types::PyDict::new(py);
     let pts = |v: &[P2]| v.iter().map(|p| vec![p.x, p.y]).collect::<Vec<_>>();
     d.set_item("format", "utak-world/1")?;
-    d.set_item("name", format!("cluttered {size} x {size}, {count} objects, seed {seed}"))?;
+    d.set_item(
+        "name",
+        format!("cluttered {size} x {size}, {count} objects, seed {seed}"),
+    )?;
     d.set_item("size", vec![w.width, w.height])?;
     d.set_item("verge", pts(&w.verge))?;
     let objs = pyo3::types::PyList::empty(py);

@@ -1,0 +1,128 @@
+"""The body: all the controller ever gets of the world (SPEC §7).
+
+A body offers the actions ``slide``, ``hold``, ``letgo``, ``pushto``, ``turn``, ``turnd``
+(each answering an object with ``action``, ``intended``, ``direction``, ``achieved``,
+``response``), ``retina()`` (an object with ``levels`` (160,) and ``fields`` (160, 3)) and
+``tactile()`` (8 answers, N NE E SE S SW W NW). Any object with those methods is a body.
+
+:class:`TabletopBody` is the usual one and the only place in :mod:`utak.ppa` that holds a
+simulator: it passes the actions and senses through and hides everything else (the TABLE,
+Utak's absolute position, the objects' names).
+
+Example
+-------
+>>> import utak
+>>> from utak.ppa import TabletopBody
+>>> body = TabletopBody(utak.Tabletop(2))
+>>> body.retina().levels.shape
+(160,)
+>>> hasattr(body, "table")
+False
+"""
+
+from __future__ import annotations
+
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+import numpy.typing as npt
+
+BODY_METHODS = ("slide", "hold", "letgo", "pushto", "turn", "turnd", "retina", "tactile")
+
+
+class Impression(Protocol):
+    """What ``retina()`` answers: graylevels and their fields' geometry."""
+
+    @property
+    def levels(self) -> npt.NDArray[np.uint8]: ...
+
+    @property
+    def fields(self) -> npt.NDArray[np.int64]: ...
+
+
+@runtime_checkable
+class Body(Protocol):
+    """Actions and senses; nothing else (see the module docs)."""
+
+    def slide(self, distance: float, direction: Any) -> Any: ...
+    def hold(self, direction: Any = None) -> Any: ...
+    def letgo(self) -> Any: ...
+    def pushto(self, distance: float, direction: Any) -> Any: ...
+    def turn(self, radians: float) -> Any: ...
+    def turnd(self, degrees: float) -> Any: ...
+    def retina(self) -> Impression: ...
+    def tactile(self) -> list[str]: ...
+
+
+def check_body(body: object) -> None:
+    """Raise ``TypeError`` naming the first method a body lacks.
+
+    >>> check_body(object())
+    Traceback (most recent call last):
+    ...
+    TypeError: not a body: it has no method 'slide' (a body needs slide, hold, letgo, pushto, turn, turnd, retina, tactile)
+    """
+    for name in BODY_METHODS:
+        if not callable(getattr(body, name, None)):
+            raise TypeError(f"not a body: it has no method {name!r} (a body needs {', '.join(BODY_METHODS)})")
+
+
+class TabletopBody:
+    """Utak's body on a simulator: actions and senses only.
+
+    Parameters
+    ----------
+    tabletop
+        A :class:`utak.Tabletop`; the body keeps it out of reach.
+    """
+
+    __slots__ = ("_sim",)
+
+    def __init__(self, tabletop: Any) -> None:
+        self._sim = tabletop
+
+    def slide(self, distance: float, direction: Any) -> Any:
+        """Slide free Utak (see :meth:`utak.Tabletop.slide`)."""
+        return self._sim.slide(distance, direction)
+
+    def hold(self, direction: Any = None) -> Any:
+        """Grasp an adjacent movable object."""
+        return self._sim.hold(direction)
+
+    def letgo(self) -> Any:
+        """Release the held object."""
+        return self._sim.letgo()
+
+    def pushto(self, distance: float, direction: Any) -> Any:
+        """Translate Utak with what he holds."""
+        return self._sim.pushto(distance, direction)
+
+    def turn(self, radians: float) -> Any:
+        """Rotate Utak with what he holds (radians, clockwise)."""
+        return self._sim.turn(radians)
+
+    def turnd(self, degrees: float) -> Any:
+        """Rotate Utak with what he holds (degrees, clockwise)."""
+        return self._sim.turnd(degrees)
+
+    def retina(self) -> Impression:
+        """The retinal impression: ``levels`` and ``fields``."""
+        r = self._sim.retina()
+        return _Seen(r.levels, r.fields)
+
+    def tactile(self) -> list[str]:
+        """The colours of the 8 adjacent squares, N NE E SE S SW W NW."""
+        return list(self._sim.tactile())
+
+    def __repr__(self) -> str:
+        return "TabletopBody(...)"
+
+
+class _Seen:
+    """An impression with nothing but graylevels and field geometry."""
+
+    __slots__ = ("levels", "fields")
+
+    def __init__(self, levels: npt.NDArray[np.uint8], fields: npt.NDArray[np.int64]) -> None:
+        self.levels = levels
+        self.fields = fields

@@ -46,7 +46,7 @@ def wander(body: Any, model: WorldModel, actions: int = 300, seed: int = 0, *, c
         g = model.grids()
         unseen = (~g.seen).astype(np.int64)
         integral = np.pad(unseen, ((1, 0), (1, 0))).cumsum(0).cumsum(1)
-        x, y = model.position
+        x, y = model.believed_position
         best: tuple[float, float, float] | None = None
         for _k in range(choices):
             d = float(rng.uniform(1.5, 10.0))

@@ -106,7 +106,7 @@ def side_moves(old: Rect, new: Rect) -> list[str]:
 
 
 def classes(g: Grids, inside: Bools | None = None) -> npt.NDArray[np.uint8]:
-    """Region classes for :func:`utak._core.find_regions_core`: 0 free, 1 occupied, 2 unseen;
+    """Region classes for the core's ``find_regions_core``: 0 free, 1 occupied, 2 unseen;
     with ``inside``, occupied squares outside it are left out (2)."""
     cls = np.full(g.belief.shape, 2, np.uint8)
     cls[g.seen & ~g.belief] = 0
@@ -141,7 +141,7 @@ class Interpreter:
     """Keeps the objects' identities and the verge across impressions."""
 
     def __init__(self) -> None:
-        self.objects: dict[str, Node] = {}
+        self.believed: dict[str, Node] = {}
         self.count = 0
         self._ids: npt.NDArray[np.int64] | None = None
         self._ids_rect: Rect = (0, 0, 0, 0)
@@ -190,7 +190,7 @@ class Interpreter:
             jj, ii = np.nonzero(mask)
             squares = frozenset(zip((ii + g.rect[0]).tolist(), (jj + g.rect[1]).tolist()))
             found = taken_new.get(rid)
-            old = self.objects.get(found) if found else None
+            old = self.believed.get(found) if found else None
             if found is None:
                 self.count += 1
                 found = f"object{self.count}"
@@ -225,7 +225,7 @@ class Interpreter:
                     events.append(f"double-take: {gone} is part of the verge")
                 else:
                     events.append(f"{gone} is no longer seen as an object")
-        self.objects = objects
+        self.believed = objects
         self._ids, self._ids_rect, self._names = ids, g.rect, names
         self._verge = verge_now
         return events

@@ -85,7 +85,7 @@ class WorldModel:
         if method not in METHODS:
             raise ValueError(f"method {method!r}: expected one of {', '.join(METHODS)}")
         self.method = method
-        self._core = PerceiverCore(method, (float(noise[0]), float(noise[1])))
+        self._eye = PerceiverCore(method, (float(noise[0]), float(noise[1])))
         self._interp = Interpreter()
         self._state = _State()
         self._restrictions: dict[str, tuple[int, str]] = {}
@@ -103,23 +103,23 @@ class WorldModel:
         lv = _levels(levels)
         fs = _fields(fields, len(lv))
         touch = _tactile(tactile)
-        old_floor = self._core.floor
-        first = self._core.stamp == 0
-        square, _cands, ambiguous, predicted, differences, changed, contradictions = self._core.perceive(lv.tolist(), fs.tolist(), touch)
+        old_floor = self._eye.floor
+        first = self._eye.stamp == 0
+        square, _cands, ambiguous, predicted, differences, changed, contradictions = self._eye.perceive(lv.tolist(), fs.tolist(), touch)
         g = self.grids()
         rect, restrictions = floor_rectangle(g, old_floor)
-        self._core.floor = rect
+        self._eye.floor = rect
         self._restrictions = restrictions
         events = [] if first else side_moves(old_floor, rect)
         g = self.grids()
         _, regions = _regions(g)
         self._floor_borders = [b for r in regions if not r[1] for b in borders(r)]
-        events += self._interp.update(g, rect, self._core.stamp)
+        events += self._interp.update(g, rect, self._eye.stamp)
         if contradictions:
             events.append(f"{contradictions} earlier field(s) contradicted by this impression: the newer evidence is kept")
         if ambiguous:
-            events.append(f"the impression fits {self._core.rivals + 1} squares equally: rival world models kept")
-        p = Perception(self._core.stamp, square, np.frombuffer(bytes(predicted), np.uint8).copy(), list(differences), list(changed), events, ambiguous, self._core.rivals, contradictions)
+            events.append(f"the impression fits {self._eye.rivals + 1} squares equally: rival world models kept")
+        p = Perception(self._eye.stamp, square, np.frombuffer(bytes(predicted), np.uint8).copy(), list(differences), list(changed), events, ambiguous, self._eye.rivals, contradictions)
         self.perceptions.append(p)
         self._state.log.extend(f"RTI-{p.stamp}: {e}" for e in events)
         return p
@@ -154,45 +154,45 @@ class WorldModel:
         elif action == "letgo":
             st.holding, st.hold_dir = False, None
         if action == "slide" and response == "HIT!" and not achieved:
-            self._core.halt(float(direction))  # type: ignore[arg-type]
+            self._eye.halt(float(direction))  # type: ignore[arg-type]
         if action in MOTIONS and achieved:
             if action == "pushto" and st.holding:
                 self._withdraw_held()
-            self._core.moved(float(achieved), float(direction))  # type: ignore[arg-type]
+            self._eye.moved(float(achieved), float(direction))  # type: ignore[arg-type]
             if response == "HIT!" and action == "slide":
-                self._core.halt(float(direction))  # type: ignore[arg-type]
+                self._eye.halt(float(direction))  # type: ignore[arg-type]
         elif action in ("turn", "turnd") and st.holding and achieved:
             self._withdraw_held()
 
     def _withdraw_held(self) -> None:
         obj = self.held_object()
         if obj is not None:
-            self._core.withdraw(sorted(obj.squares))
+            self._eye.withdraw(sorted(obj.squares))
             self._state.log.append(f"{obj.name} moved with Utak: its evidence withdrawn until seen again")
 
     def held_object(self) -> Node | None:
         """The object next to Utak in the direction he grasped, if he holds one."""
         if not self._state.holding:
             return None
-        i, j = self._core.square
+        i, j = self._eye.square
         order = list(range(8)) if self._state.hold_dir is None else [self._state.hold_dir]
         for k in order:
             s = (i + NEIGHBOURS[k][0], j + NEIGHBOURS[k][1])
-            for node in self._interp.objects.values():
+            for node in self._interp.believed.values():
                 if s in node.squares:
                     return node
         return None
 
     # -- what is believed -----------------------------------------------------------------
     def _rect(self) -> Rect:
-        f = self._core.floor
-        s = self._core.seen_rect() or f
+        f = self._eye.floor
+        s = self._eye.seen_rect() or f
         return (min(f[0], s[0]) - 1, min(f[1], s[1]) - 1, max(f[2], s[2]) + 1, max(f[3], s[3]) + 1)
 
     def grids(self) -> Grids:
         """Belief, confidence, seen and evidence over the model's rectangle."""
         r = self._rect()
-        b, c, s, e = self._core.grids(r)
+        b, c, s, e = self._eye.grids(r)
         return Grids(r, b, c, s, e)
 
     def occupancy(self) -> tuple[npt.NDArray[np.bool_], tuple[int, int]]:
@@ -215,18 +215,18 @@ class WorldModel:
     @property
     def square(self) -> tuple[int, int]:
         """The square Utak believes he is in (offset from his start square)."""
-        return tuple(self._core.square)  # type: ignore[return-value]
+        return tuple(self._eye.square)  # type: ignore[return-value]
 
     @property
-    def position(self) -> tuple[float, float]:
+    def believed_position(self) -> tuple[float, float]:
         """The centre of Utak's whereabouts in his frame (start square = [0, 1)^2)."""
-        x0, x1, y0, y1 = self._core.whereabouts
+        x0, x1, y0, y1 = self._eye.whereabouts
         return (x0 + x1) / 2, (y0 + y1) / 2
 
     @property
     def floor(self) -> Rect:
         """The floor's containing rectangle ``(i0, j0, i1, j1)``."""
-        return tuple(self._core.floor)  # type: ignore[return-value]
+        return tuple(self._eye.floor)  # type: ignore[return-value]
 
     @property
     def log(self) -> list[str]:
@@ -238,23 +238,23 @@ class WorldModel:
         """The tree's nodes: ``$floor`` and the isolated objects."""
         f = self.floor
         floor = Node("$floor", f, list(self._floor_borders), frozenset(), "rectangle", 0.0, 1, (), dict(self._restrictions))
-        return {"$floor": floor, **self._interp.objects}
+        return {"$floor": floor, **self._interp.believed}
 
     @property
     def relations(self) -> list[Relation]:
         """``($org $floor ...)`` and ``($floor object ...)``: offsets between the nodes' origins
         (each node's origin is the south-west corner of its containing rectangle)."""
-        x, y = self.position
+        x, y = self.believed_position
         f = self.floor
         out = [Relation("$org", "$floor", f[0] - x, f[1] - y)]
-        for n in self._interp.objects.values():
+        for n in self._interp.believed.values():
             out.append(Relation("$floor", n.name, n.rect[0] - f[0], n.rect[1] - f[1]))
         return out
 
     def predict(self, fields: Any, at: tuple[int, int] | None = None) -> npt.NDArray[np.uint8]:
         """The graylevels the model predicts for ``fields`` with Utak at square ``at``."""
         fs = _fields(fields, None)
-        return np.frombuffer(bytes(self._core.predict(at or self.square, fs.tolist())), np.uint8).copy()
+        return np.frombuffer(bytes(self._eye.predict(at or self.square, fs.tolist())), np.uint8).copy()
 
     def describe(self) -> str:
         """The tree in the thesis's notation (IV.4.1)."""
@@ -288,13 +288,13 @@ class WorldModel:
         w, h = f[2] - f[0] + 2, f[3] - f[1] + 2
         objects = []
         letters = [c for c in "ACDEFGHIJKLMNOPQRSTUVWXYZ"]
-        for k, n in enumerate(self._interp.objects.values()):
+        for k, n in enumerate(self._interp.believed.values()):
             outer = n.borders[0].segments if n.borders else ()
             poly = [[s.pt1[0] + ox, s.pt1[1] + oy] for s in outer]
             if len(poly) < 3:
                 continue
             objects.append({"name": n.name, "colour": letters[k % len(letters)], "movable": True, "polygon": poly[::-1] if _clockwise(poly) else poly})
-        x, y = self.position
+        x, y = self.believed_position
         d = {
             "format": "utak-world/1",
             "name": name,

@@ -5,6 +5,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use utak_ppa::perceiver::{Method, Perceiver};
 use utak_ppa::regions::find_regions;
+use utak_ppa::rooms::{rooms, visible_from};
 
 type Rect = (i32, i32, i32, i32);
 /// (x1, y1, x2, y2, dirn, len, exterior, [(g_full, n_full, g_free, n_free, count)])
@@ -316,8 +317,50 @@ fn find_regions_core<'py>(
     Ok((labels, regs))
 }
 
+fn bool_grid(a: &numpy::PyReadonlyArray2<'_, bool>) -> (usize, usize, Vec<bool>) {
+    let (h, w) = (a.shape()[0], a.shape()[1]);
+    (w, h, a.as_array().iter().copied().collect())
+}
+
+/// Room labels of an occupancy grid (`utak_ppa::rooms`): (labels (h, w) int32, count).
+#[pyfunction]
+#[pyo3(signature = (occupied, door_max = 8, min_core = 16))]
+fn rooms_core<'py>(
+    py: Python<'py>,
+    occupied: numpy::PyReadonlyArray2<'py, bool>,
+    door_max: u32,
+    min_core: usize,
+) -> PyResult<(Bound<'py, PyArray2<i32>>, usize)> {
+    let (w, h, occ) = bool_grid(&occupied);
+    let r = py.detach(|| rooms(&occ, w, h, door_max, min_core));
+    let out = PyArray2::<i32>::zeros(py, [h, w], false);
+    unsafe { out.as_slice_mut()?.copy_from_slice(&r.labels) };
+    Ok((out, r.count))
+}
+
+/// Which squares are visible from a point (`utak_ppa::rooms::visible_from`), (h, w) bool.
+#[pyfunction]
+fn visible_core<'py>(
+    py: Python<'py>,
+    occupied: numpy::PyReadonlyArray2<'py, bool>,
+    point: (f64, f64),
+) -> PyResult<Bound<'py, PyArray2<bool>>> {
+    if !(point.0.is_finite() && point.1.is_finite()) {
+        return Err(PyValueError::new_err(format!(
+            "point {point:?}: not a finite point"
+        )));
+    }
+    let (w, h, occ) = bool_grid(&occupied);
+    let v = py.detach(|| visible_from(&occ, w, h, point));
+    let out = PyArray2::<bool>::zeros(py, [h, w], false);
+    unsafe { out.as_slice_mut()?.copy_from_slice(&v) };
+    Ok(out)
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyPerceiver>()?;
     m.add_function(wrap_pyfunction!(find_regions_core, m)?)?;
+    m.add_function(wrap_pyfunction!(rooms_core, m)?)?;
+    m.add_function(wrap_pyfunction!(visible_core, m)?)?;
     Ok(())
 }

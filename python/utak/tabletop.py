@@ -6,12 +6,15 @@ conveniences: the world it came from, object views, pickling.
 
 from __future__ import annotations
 
+import copy
+import math
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from utak import _core
+from utak.noise import MotionNoise
 from utak.world import World
 
 Direction = float | str
@@ -84,6 +87,13 @@ class Tabletop:
         The grasp rule of figure III.13.
     focus_levels : int
         Levels of the focus method.
+    noise : (float, float), optional
+        Randomised action effects (research problem 1(d)): each motion's amount is scaled by
+        ``1 + noise[0] * N(0, 1)`` and its direction turned by ``noise[1] * N(0, 1)`` radians;
+        the answers speak of what was commanded (:class:`utak.noise.Commanded`, the
+        simulator's own answer in ``.actual``). None (default): motions are exact.
+    seed : int
+        Seed of the noise.
 
     Examples
     --------
@@ -107,9 +117,12 @@ class Tabletop:
         min_gap: float = 0.02,
         strict_grasp: bool = False,
         focus_levels: int = 7,
+        noise: tuple[float, float] | None = None,
+        seed: int = 0,
     ) -> None:
         self.world = World.coerce(world)
         self._options: dict[str, Any] = dict(mode=mode, epsilon=epsilon, min_gap=min_gap, strict_grasp=strict_grasp, focus_levels=focus_levels)
+        self._noise = None if noise is None else MotionNoise(*_pair(noise), seed=seed)
         self._t = _core.Tabletop(*self.world._core_args(), **self._options)
         self._names = self._t.object_names()
         self.objects: dict[str, ObjectView] = {n: ObjectView(self._t, k) for k, n in enumerate(self._names)}
@@ -118,6 +131,8 @@ class Tabletop:
     def slide(self, distance: float, direction: Direction) -> _core.ActionResult:
         """Free Utak moves ``distance`` along ``direction`` and halts ``epsilon`` before the
         first contact with a closed occupied square (SPEC §2). Alias: :meth:`roll`."""
+        if self._noise is not None:
+            return self._noise.motion(self._t.slide, "slide", distance, direction)  # type: ignore[return-value]
         return self._t.slide(distance, direction)
 
     roll = slide
@@ -133,14 +148,20 @@ class Tabletop:
 
     def pushto(self, distance: float, direction: Direction) -> _core.ActionResult:
         """Translate Utak and the held object together."""
+        if self._noise is not None:
+            return self._noise.motion(self._t.pushto, "pushto", distance, direction)  # type: ignore[return-value]
         return self._t.pushto(distance, direction)
 
     def turn(self, radians: float) -> _core.ActionResult:
         """Rotate Utak and the held object about Utak by ``radians`` (positive clockwise)."""
+        if self._noise is not None:
+            return self._noise.turn(self._t.turn, radians)  # type: ignore[return-value]
         return self._t.turn(radians)
 
     def turnd(self, degrees: float) -> _core.ActionResult:
         """Rotate by ``degrees`` (positive clockwise)."""
+        if self._noise is not None:
+            return self.turn(math.radians(degrees))
         return self._t.turnd(degrees)
 
     # -- the senses (III.2.2) -------------------------------------------------------------
@@ -225,6 +246,7 @@ class Tabletop:
         new.world = self.world
         new._options = dict(self._options)
         new._t = self._t.copy()
+        new._noise = copy.deepcopy(self._noise)
         new._names = self._names
         new.objects = {n: ObjectView(new._t, k) for k, n in enumerate(self._names)}
         return new
@@ -235,11 +257,12 @@ class Tabletop:
         return self.copy()
 
     def __getstate__(self) -> dict[str, Any]:
-        return {"world": self.world.to_dict(), "options": self._options, "poses": self._t.poses()}
+        return {"world": self.world.to_dict(), "options": self._options, "poses": self._t.poses(), "noise": self._noise}
 
     def __setstate__(self, state: dict[str, Any]) -> None:
         self.__init__(World.from_dict(state["world"]), **state["options"])  # type: ignore[misc]
         self._t.restore(*state["poses"])
+        self._noise = state.get("noise")
 
     def __getattr__(self, name: str) -> Any:
         # Core methods added by other parts (the senses) are reachable directly.
@@ -250,3 +273,11 @@ class Tabletop:
     def __repr__(self) -> str:
         x, y = self.position
         return f"<Tabletop {self.world.name!r} {self.size[0]}x{self.size[1]} mode={self.mode} utak=({x:.3f}, {y:.3f})>"
+
+
+def _pair(noise: Any) -> tuple[float, float]:
+    try:
+        a, b = noise
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"noise: {noise!r} must be (amount fraction, direction radians)") from e
+    return a, b

@@ -9,8 +9,9 @@ See ``docs/ppa.md``.
 """
 
 from utak.ppa.body import Body, TabletopBody, check_body
+from utak.ppa.controller import Controller, Cycle, Run
 from utak.ppa.explore import wander
 from utak.ppa.tree import Border, Node, Relation, Segment
 from utak.ppa.world_model import Perception, WorldModel
 
-__all__ = ["Body", "Border", "Node", "Perception", "Relation", "Segment", "TabletopBody", "WorldModel", "check_body", "wander"]
+__all__ = ["Body", "Border", "Controller", "Cycle", "Run", "Node", "Perception", "Relation", "Segment", "TabletopBody", "WorldModel", "check_body", "wander"]

@@ -170,6 +170,11 @@ class WorldModel:
             self._eye.withdraw(sorted(obj.squares))
             self._state.log.append(f"{obj.name} moved with Utak: its evidence withdrawn until seen again")
 
+    @property
+    def holding(self) -> bool:
+        """Whether Utak holds something (from the answers to his actions)."""
+        return self._state.holding
+
     def held_object(self) -> Node | None:
         """The object next to Utak in the direction he grasped, if he holds one."""
         if not self._state.holding:

@@ -228,17 +228,22 @@ class Controller:
         """The direction to grasp in: the planned one if touch feels something there, else one
         where touch feels a square of the object being moved (the grasp confirmed by touch)."""
         touch = self._touch
-        if planned is not None and touch[round(planned / (math.pi / 4)) % 8] != ".":
+        k0 = None if planned is None else round(planned / (math.pi / 4)) % 8
+        if k0 is not None and touch[k0] != ".":
             return planned
         name = self._splan.target if self._splan is not None else None
-        if name is None or name not in p.objects:
-            return planned
-        sq = set(p.squares_of(name))
-        i, j = p.square(p.utak)
-        for k, d in enumerate(NEIGHBOURS):
-            if touch[k] != "." and (i + d[0], j + d[1]) in sq:
-                return k * math.pi / 4
-        return planned if any(c != "." for c in touch) else None
+        if name is not None and name in p.objects:
+            sq = set(p.squares_of(name))
+            i, j = p.square(p.utak)
+            for k, d in enumerate(NEIGHBOURS):
+                if touch[k] != "." and (i + d[0], j + d[1]) in sq:
+                    return k * math.pi / 4
+        if k0 is not None:
+            # he is a little off: something felt beside the planned direction is the object
+            for k in (k0 + 1, k0 - 1, k0 + 2, k0 - 2):
+                if touch[k % 8] != ".":
+                    return (k % 8) * math.pi / 4
+        return None
 
     def _towards_target(self, p: Projection) -> float:
         name = self._splan.target if self._splan is not None else None

@@ -70,12 +70,16 @@ def wall_seen(p: Projection, c: tuple[int, int], compass: str) -> bool:
     return all(not p.inside(b) or (p.occupied[b[1], b[0]] and p.confidence[b[1], b[0]] >= CONFIDENT) for b in beyond)
 
 
-def find_object(p: Projection, word: str, exclude: set[str]) -> str | None:
+def find_object(p: Projection, word: str, exclude: set[str], looked: set[str] = frozenset()) -> str | None:  # type: ignore[assignment]
     """The believed object a word names (``square``, ``rectangle``, ``L``, ``small``, ``any``):
-    objects not against the floor's sides first, then the most confident, then the nearest."""
+    objects not against the floor's sides first, then the most confident, then the nearest.
+    Only an object known with the fovea's confidence (:data:`LOOK_CONFIDENT`), or one Utak
+    has gone to look at (``looked``), is named: seen coarsely, a brick may pass for a square."""
     cands = []
     for name, node in p.objects.items():
         if name in exclude or not node.squares or len(node.squares) > MAX_OBJECT and word != "any":
+            continue
+        if node.confidence < LOOK_CONFIDENT and name not in looked:
             continue
         if word in ("square", "rectangle", "L") and node.shape != word:
             continue
@@ -200,7 +204,9 @@ def region_for(p: Projection, name: str, place: Any, anchor: tuple[float, float]
             return not any(bool(hereish[j, i]) for i, j in s)
 
     else:  # around the corner: out of sight of where the object started
-        seen = places.visible(occ, anchor)
+        # only what has been seen to be there hides the object: a wall merely hypothesised
+        # (the floor's side where nothing was seen) does not
+        seen = places.visible(occ & (p.confidence >= CONFIDENT), anchor)
         bad = occ | apart | grow(seen, SIGHT_MARGIN)
 
         near = grow(seen, SURE)

@@ -51,7 +51,7 @@ BUMP_REACH = 0.3
 BUMP_TURN = 0.1
 BUMP_MEMORY = 25
 #: Seconds of search each object-moving plan may take.
-PLAN_SECONDS = 10.0
+PLAN_SECONDS = 4.0
 #: Object-moving plans tried before the task is given up (each after a failed one).
 MAX_MOVES = 8
 #: Little-known squares tried as exploration targets per cycle.
@@ -83,6 +83,7 @@ class SPlan:
         self.exclude: set[str] = set()
         self.target: str | None = None
         self.far_side = False
+        self.anchored = False
         self.seen_whole = True  # False while the object is known only by dead reckoning
         self.bumped: dict[tuple[int, int], int] = {}
         self.clock = 0
@@ -132,6 +133,11 @@ class SPlan:
             return
         if node is not None and node.borders and len(node.squares) <= goals.MAX_OBJECT:
             self.carried = Carried(node.name, outline(node))
+            if self.task.verb == "push" and not self.anchored:
+                # where the object starts from: it has not moved yet, and is seen up close
+                sq = np.asarray(sorted(node.squares), float)
+                self.anchor = (float(sq[:, 0].mean() + 0.5), float(sq[:, 1].mean() + 0.5))
+                self.anchored = True
 
     def moved(self, action: str, achieved: float, direction: float | None, pivot: tuple[float, float]) -> None:
         """A push or turn achieved this much while holding: move the carried object too."""
@@ -315,7 +321,7 @@ class SPlan:
         name = self._object(p, t.obj)
         if name is None:
             return self._search(p, t.obj)
-        if self.anchor is None:
+        if not self.anchored:
             self.anchor = _frame(p, goals.centre(p.squares_of(name)))
         anchor = _grid1(p, self.anchor)
         got = goals.region_for(p, name, t.place, anchor)
@@ -443,7 +449,7 @@ class SPlan:
             return self.target
         if self.target is not None and self.target in p.objects and self.target not in self.exclude:
             return self.target
-        self.target = goals.find_object(p, word or "any", self.exclude)
+        self.target = goals.find_object(p, word or "any", self.exclude, self.inspected)
         return self.target
 
     def _walk(self, p: Projection, goal: tuple[float, float], why: str, kind: str = "walk", round_about: tuple[float, float] | None = None) -> Plan | None:
@@ -478,7 +484,7 @@ class SPlan:
         """Walk to the nearest little-known square; with ``around`` (an object), when none is
         left, to a side of that object not yet looked from, so that it is seen anew."""
         tried = 0
-        for xy in goals.frontier(p):
+        for xy in goals.frontier(p) or goals.frontier(p, goals.CONFIDENT):
             sq = p.square(xy)
             key = (sq[0] + p.origin[0], sq[1] + p.origin[1])
             if key in self.explored:

@@ -1,5 +1,5 @@
 # The two commands a new user needs:
-#   make demo   - install into .venv and run the main job on the built-in default world
+#   make demo   - install into .venv; Utak solves the task of figure IV.2 on world 2 (run.gif)
 #   make test   - install into .venv and run every test (cargo + pytest)
 #   make bench  - every benchmark, with the peers (OpenCV, skan, edt) installed
 PYTHON ?= python3
@@ -17,7 +17,7 @@ install: $(VENV)/.ready
 	$(VENV)/bin/maturin develop --release -q --extras test
 
 demo: install
-	$(VENV)/bin/utak demo
+	$(VENV)/bin/utak run --world 2 -o run.gif
 
 test-rust:
 	cargo test --workspace -q

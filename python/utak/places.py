@@ -6,9 +6,10 @@ TABLE, and :class:`utak.ppa.Controller` resolves the same words on Utak's world 
 
 - A *room* is free space cut at its doorways: openings at most ``DOOR_MAX`` squares wide
   (``utak_ppa::rooms``; every free square belongs to the nearest room's heart).
-- A room's *corner* in a compass direction ``(sx, sy)`` is its square farthest that way
-  (largest ``sx * i + sy * j``, ties to the first in row order); its *side* (``north`` ...) is
-  its row or column farthest that way.
+- A *corner* in a compass direction ``(sx, sy)`` is the square of the free space Utak stands
+  in (all he can reach, doorways included) farthest that way (largest ``sx * i + sy * j``,
+  ties to the first in row order); a *side* (``north`` ...) is its row or column farthest
+  that way. (Rooms would split a room that clutter nearly cuts; the floor does not.)
 - *Round*: a path goes round a point when the path, closed by the straight segment from its end
   back to its start, has a non-zero winding number about the point (negative: clockwise, the
   point on Utak's right).
@@ -17,12 +18,13 @@ TABLE, and :class:`utak.ppa.Controller` resolves the same words on Utak's world 
 Grids are numpy arrays indexed ``[j, i]`` with ``True`` where occupied.
 
 >>> import numpy as np
->>> occ = np.zeros((12, 25), bool); occ[:, 12] = True; occ[5:8, 12] = False
+>>> occ = np.zeros((20, 41), bool); occ[:, 20] = True; occ[8:12, 20] = False
 >>> labels, n = rooms(occ)
->>> n, labels[6, 2] != labels[6, 22]
-(2, np.True_)
->>> corner_square(labels, int(labels[6, 2]), (1, 1))
-(11, 11)
+>>> n, bool(labels[10, 2] != labels[10, 38])
+(2, True)
+>>> floor, _ = components(occ)
+>>> corner_square(floor, int(floor[10, 2]), (1, 1)), corner_square(labels, int(labels[10, 2]), (1, 1))
+((40, 19), (19, 19))
 """
 
 from __future__ import annotations
@@ -37,7 +39,7 @@ from utak import _core
 
 #: The widest opening that still separates two rooms, and the least heart a room must have.
 DOOR_MAX = 8
-MIN_CORE = 16
+MIN_CORE = 64
 #: How near (squares, each axis) Utak or an object must come to a corner or side.
 NEAR = 2
 

@@ -69,7 +69,7 @@ class Place:
         if self.kind in ("corner", "side"):
             return f"({self.kind} {self.compass})"
         if self.kind == "object":
-            return f"(next-to {self.obj})"
+            return f"(next-to {noun(self.obj)})"
         return {"room": "(room next)", "door": "(room next) (via door)", "around-corner": "(out-of-sight (around corner))"}[self.kind]
 
 
@@ -344,8 +344,10 @@ class Judge:
             self.target = find_object(t0, task.place.obj)
         occ = occupied(t0, self.obj)
         self.labels, self.count = places.rooms(occ)
+        self.floor, _ = places.components(occ)
         anchor = _centre(t0.objects[self.obj].squares) if self.obj else t0.position
         self.room = int(self.labels[int(anchor[1]), int(anchor[0])])
+        self.component = int(self.floor[int(anchor[1]), int(anchor[0])])
         if task.place is not None and task.place.kind in ("room", "door") and self.count < 2:
             raise ValueError(f"task {task.text!r}: world {t0.world.name!r} has only {self.count} room(s) (doorways at most {places.DOOR_MAX} wide)")
 
@@ -371,7 +373,7 @@ class Judge:
         what = f"the {noun(self.task.obj)}" if self.task.verb == "push" else "Utak"
         if place.kind in ("corner", "side"):
             sense = places.sense_of(place.compass)  # type: ignore[arg-type]
-            c = places.corner_square(self.labels, self.room, sense)
+            c = places.corner_square(self.floor, self.component, sense)
             best = max(squares, key=lambda s: sense[0] * s[0] + sense[1] * s[1])
             ok = c is not None and places.near_place(best, c, sense)
             return Verdict(ok, f"{what} {'at' if ok else 'not at'} the {place.compass} {place.kind} (its square {c}, nearest {best})")

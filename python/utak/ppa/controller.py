@@ -111,6 +111,7 @@ class Controller:
         from utak.tasks import Task, parse
 
         self.task = task if isinstance(task, Task) else parse(task)
+        self.last_plan: Plan | None = None
         self.method = method
         self.noise = (float(noise[0]), float(noise[1]))
         WorldModel(method, noise=self.noise)  # a bad method or noise fails here, before acting
@@ -136,6 +137,7 @@ class Controller:
                 p = Projection.of(model)
                 before = splan.made
                 plan = splan.decide(p, model.holding)
+                self.last_plan = plan
                 new = splan.made != before
                 label = f"PLAN-{plan.number} ({'new' if new else 'kept'}): {plan.kind} {plan.why}" + (f"; {plan.description}" if plan.description and new else "")
                 if plan.kind in ("done", "impossible"):
@@ -154,6 +156,8 @@ class Controller:
                 model.acted(result)
                 if verb == "hold" and result.response == "OK":
                     splan.grasped(model.held_object())
+                elif verb == "hold":
+                    splan.refused()
                 elif verb in ("pushto", "turn", "turnd") and result.response != "NIL":
                     splan.moved(verb, float(result.achieved or 0.0), getattr(result, "direction", None), pivot)
                 if result.response == "HIT!" and verb in ("slide", "pushto"):

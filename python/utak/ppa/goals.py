@@ -27,6 +27,8 @@ from utak.ppa.projection import Projection
 
 #: Least confidence in a square for ACT to step over it, or for a wall to count as seen.
 CONFIDENT = 0.9
+#: Least confidence in a believed-occupied square for it to hide an object from sight.
+WALL_SEEN = 0.5
 #: Least confidence in the squares between an object and its goal before it is moved: the
 #: fovea's, as a doorway a square off in the belief would stop the object in it.
 LOOK_CONFIDENT = 0.99
@@ -54,11 +56,11 @@ def start_room(p: Projection, labels: npt.NDArray[np.int32], anchor: tuple[float
 
 
 def corner(p: Projection, compass: str, anchor: tuple[float, float] | None = None, occupied: Any = None) -> tuple[int, int] | None:
-    """The grid square of the named corner (or side) of the room holding ``anchor``
+    """The grid square of the named corner (or side) of the free space holding ``anchor``
     (default: where Utak believes he is)."""
-    labels, _ = places.rooms(p.occupied if occupied is None else occupied)
-    room = start_room(p, labels, p.utak if anchor is None else anchor)
-    return places.corner_square(labels, room, places.sense_of(compass))
+    labels, _ = places.components(p.occupied if occupied is None else occupied)
+    floor = start_room(p, labels, p.utak if anchor is None else anchor)
+    return places.corner_square(labels, floor, places.sense_of(compass))
 
 
 def wall_seen(p: Projection, c: tuple[int, int], compass: str) -> bool:
@@ -84,6 +86,9 @@ def find_object(p: Projection, word: str, exclude: set[str], looked: set[str] = 
         if word in ("square", "rectangle", "L") and node.shape != word:
             continue
         sq = p.squares_of(name)
+        a = np.asarray(sq)
+        if word != "any" and min(np.ptp(a[:, 0]), np.ptp(a[:, 1])) + 1 < 2:
+            continue  # one square thick: a wall or a bar, not a thing to push
         if any(not (0 < i < p.size[0] - 1 and 0 < j < p.size[1] - 1) for i, j in sq):
             continue
         c = centre(sq)
@@ -166,7 +171,7 @@ def _tightest(poly: npt.NDArray[np.float64]) -> tuple[float, float]:
     return best
 
 
-def region_for(p: Projection, name: str, place: Any, anchor: tuple[float, float], tries: int = 3) -> tuple[list[list[tuple[float, float]]], Any] | None:
+def region_for(p: Projection, name: str, place: Any, anchor: tuple[float, float], tries: int = 2) -> tuple[list[list[tuple[float, float]]], Any] | None:
     """Goal regions for object ``name`` at ``place`` (a :class:`utak.tasks.Place`), and a
     predicate ``done(squares)`` on its grid squares; None where the world model has no such
     place yet (no corner, no second room); no regions where none is free. ``anchor`` (grid) is where the object started: its room is the one to leave
@@ -185,10 +190,10 @@ def region_for(p: Projection, name: str, place: Any, anchor: tuple[float, float]
     here = start_room(p, labels, anchor)
     if place.kind in ("corner", "side"):
         sense = places.sense_of(place.compass)
-        c = places.corner_square(labels, here, sense)
+        c = places.corner_square(comp, start_room(p, comp, anchor), sense)
         if c is None:
             return None
-        bad = occ | apart | (labels != here)
+        bad = occ | apart
 
         def done(s: list[tuple[int, int]]) -> bool:
             best = max(s, key=lambda q: sense[0] * q[0] + sense[1] * q[1])
@@ -206,7 +211,7 @@ def region_for(p: Projection, name: str, place: Any, anchor: tuple[float, float]
     else:  # around the corner: out of sight of where the object started
         # only what has been seen to be there hides the object: a wall merely hypothesised
         # (the floor's side where nothing was seen) does not
-        seen = places.visible(occ & (p.confidence >= CONFIDENT), anchor)
+        seen = places.visible(occ & (p.confidence >= WALL_SEEN), anchor)
         bad = occ | apart | grow(seen, SIGHT_MARGIN)
 
         near = grow(seen, SURE)
@@ -243,17 +248,24 @@ def grow(mask: npt.NDArray[np.bool_], r: int) -> npt.NDArray[np.bool_]:
     return out
 
 
-def unsure_between(p: Projection, squares: list[tuple[int, int]], region: list[tuple[float, float]]) -> list[tuple[int, int]]:
+def hidden_by_belief(p: Projection, name: str, anchor: tuple[float, float]) -> bool:
+    """Whether everything believed occupied, seen or not, hides the object from ``anchor``."""
+    v = places.visible(without(p, name), anchor)
+    return not any(bool(v[j, i]) for i, j in p.squares_of(name))
+
+
+def unsure_between(p: Projection, squares: list[tuple[int, int]], region: list[tuple[float, float]], walls: bool = False) -> list[tuple[int, int]]:
     """Squares of the hull of an object and its goal region (widened by one) that the world
-    model believes free without confidence, nearest Utak first: what to look at before
-    moving the object there."""
+    model believes free without confidence (with ``walls``, believed occupied too), nearest
+    Utak first: what to look at before moving the object there, or before judging it out of
+    sight."""
     pts = np.vstack([np.asarray(squares, float) + 0.5, np.asarray(region, float)])
     lo = np.floor(pts.min(0)).astype(int) - 1
     hi = np.ceil(pts.max(0)).astype(int) + 1
     w, h = p.size
     i0, j0 = max(lo[0], 0), max(lo[1], 0)
     i1, j1 = min(hi[0], w), min(hi[1], h)
-    sub = ~p.occupied[j0:j1, i0:i1] & (p.confidence[j0:j1, i0:i1] < LOOK_CONFIDENT)
+    sub = (p.confidence[j0:j1, i0:i1] < LOOK_CONFIDENT) & (walls | ~p.occupied[j0:j1, i0:i1])
     jj, ii = np.nonzero(sub)
     ii, jj = ii + i0, jj + j0
     order = np.argsort(np.hypot(ii + 0.5 - p.utak[0], jj + 0.5 - p.utak[1]), kind="stable")

@@ -50,10 +50,11 @@ THERE = 1.0
 BUMP_REACH = 0.3
 BUMP_TURN = 0.1
 BUMP_MEMORY = 25
-#: Seconds of search each object-moving plan may take.
-PLAN_SECONDS = 4.0
+#: States each lattice of an object-moving plan may expand (a count, not seconds, so that a
+#: run replays exactly on any machine).
+PLAN_STATES = 25_000
 #: Object-moving plans tried before the task is given up (each after a failed one).
-MAX_MOVES = 8
+MAX_MOVES = 6
 #: Little-known squares tried as exploration targets per cycle.
 EXPLORE_TRIES = 6
 
@@ -83,6 +84,7 @@ class SPlan:
         self.exclude: set[str] = set()
         self.target: str | None = None
         self.far_side = False
+        self.nils: dict[str, int] = {}
         self.anchored = False
         self.seen_whole = True  # False while the object is known only by dead reckoning
         self.bumped: dict[tuple[int, int], int] = {}
@@ -172,6 +174,16 @@ class SPlan:
             return
         for q in new - {own}:
             self.bumped[q] = self.clock + BUMP_MEMORY
+
+    def refused(self) -> None:
+        """A grasp answered NIL: twice for the same object, and it is withdrawn as the object
+        the task names (it is fixed, or not what it seemed)."""
+        if self.target is None:
+            return
+        self.nils[self.target] = self.nils.get(self.target, 0) + 1
+        if self.nils[self.target] >= 2 and self.carried is None:
+            self.exclude.add(self.target)
+            self.target = None
 
     def broken(self) -> None:
         """An action did not answer as the plan said: the plan is void."""
@@ -331,13 +343,21 @@ class SPlan:
         if done(p.squares_of(name)):
             if self.seen_whole:
                 return Plan("done", f"the {noun(t.obj)} ({name}) is {t.place} in the world model")
+            if all(p.confidence[j, i] >= goals.CONFIDENT for i, j in p.squares_of(name)):
+                return Plan("done", f"the {noun(t.obj)} is {t.place}: the world model sees it where Utak put it, against what it touches")
             look = self._look_around(p, name, f"to see the {noun(t.obj)} apart from what it touches")
             if look is not None:
                 return look
         if self.moves >= MAX_MOVES:
             return Plan("impossible", f"{self.moves} plans to move the {noun(t.obj)} failed")
+        if t.place.kind == "around-corner" and goals.hidden_by_belief(p, name, anchor):
+            # out of sight is judged by walls seen: look at those between it and where it was
+            near = [(int(anchor[0]), int(anchor[1]))] + p.squares_of(name)
+            look = self._look(p, goals.unsure_between(p, near, [anchor, anchor, anchor], walls=True), "at the corner's walls")
+            if look is not None:
+                return look
         if not regions:
-            return self._explore(p, f"for room {t.place} to push the {noun(t.obj)} into", name)
+            return self._explore(p, f"for a place {t.place} to push the {noun(t.obj)} into", name)
         look = self._look(p, goals.unsure_between(p, p.squares_of(name), regions[0]), f"at the way to {t.place} before moving the {noun(t.obj)}")
         if look is not None:
             return look
@@ -357,7 +377,7 @@ class SPlan:
             return self._explore(p, f"because the believed world is not a world ({e})", name)
         for region in regions:
             try:
-                mp = plan_move(table, name, region, timeout=PLAN_SECONDS)
+                mp = plan_move(table, name, region, max_expansions=PLAN_STATES)
             except NoPlan as e:
                 why = str(e)
                 continue

@@ -1,0 +1,113 @@
+"""``utak run --world N --task "..." [-o run.gif] [--seed S]``: Utak solves a task on his own.
+
+The PPA controller (:class:`utak.ppa.Controller`) gets a body (actions and senses only) on
+the chosen world and the task in English; each cycle is printed as figure IV.2 prints it
+(impression, world-model changes, plan, act). At the end the task's judge
+(:class:`utak.tasks.Judge`), which looks at the true table, says whether the task is done.
+``-o`` writes an animation: the true table beside what Utak believes (coloured by confidence)
+with his plan. Exit codes: 0 the judge finds the task done, 1 not, 2 bad input (an unknown
+word, an object the world has not got) before any action.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from typing import Any
+
+import utak
+from utak.ppa import Controller, TabletopBody
+from utak.tasks import Judge, parse
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("run", help="Utak solves a task by perceiving, planning and acting (PPA, chapter IV)")
+    p.add_argument("--world", default="2", help="a predefined world 0-8 or a world file (default 2, situation S-1)")
+    p.add_argument("--task", default=None, help="the task in English (default: the world's own task)")
+    p.add_argument("--noise", default=None, metavar="AMOUNT,DEGREES", help="randomised action effects, e.g. 0.05,2")
+    p.add_argument("--seed", type=int, default=0, help="seed of the noise (default 0)")
+    p.add_argument("--method", choices=("segments", "labelling"), default="segments", help="how the world model accommodates (default segments)")
+    p.add_argument("--max-actions", type=int, default=500, help="actions at most (default 500)")
+    p.add_argument("-o", "--output", default=None, help="GIF (or PNG of the last frame) of the run")
+    p.add_argument("--scale", type=int, default=6, help="pixels per square in the pictures (default 6)")
+    p.add_argument("--quiet", action="store_true", help="print only the outcome (a progress bar instead of the cycles)")
+    p.set_defaults(run=run)
+
+
+class _Recorder(TabletopBody):
+    """The usual body, also noting the true position after each motion (for the judge)."""
+
+    __slots__ = ("path",)
+
+    def __init__(self, t: Any) -> None:
+        super().__init__(t)
+        self.path = [t.position]
+
+    def slide(self, distance: float, direction: Any) -> Any:
+        r = super().slide(distance, direction)
+        self.path.append(self._sim.position)
+        return r
+
+    def pushto(self, distance: float, direction: Any) -> Any:
+        r = super().pushto(distance, direction)
+        self.path.append(self._sim.position)
+        return r
+
+
+def _noise(text: str | None) -> tuple[float, float] | None:
+    if text is None:
+        return None
+    try:
+        a, d = (float(v) for v in text.split(","))
+    except ValueError as e:
+        raise ValueError(f"--noise {text!r}: expected AMOUNT,DEGREES such as 0.05,2") from e
+    return a, math.radians(d)
+
+
+def run(args: argparse.Namespace) -> int:
+    spec: int | str = int(args.world) if str(args.world).isdigit() else args.world
+    world = utak.World.coerce(spec)
+    text = args.task or world.task
+    if not text:
+        raise ValueError(f"world {world.name!r} has no task of its own: give --task")
+    task = parse(text)
+    noise = _noise(args.noise)
+    t = utak.Tabletop(world, noise=noise, seed=args.seed)
+    judge = Judge(task, t)  # an object the world cannot have fails here, before any action
+    body = _Recorder(t)
+    frames: list[Any] = []
+
+    def on_cycle(cycle: Any, model: Any) -> None:
+        if not args.quiet:
+            print(cycle.text())
+        if args.output:
+            frames.append(_frame(t, model, controller, cycle, args.scale))
+
+    controller = Controller(task, method=args.method, noise=noise or (0.0, 0.0))
+    print(f"TASK: {task.text}\nGOAL: {task.goal}")
+    out = controller.run(body, max_actions=args.max_actions, progress=args.quiet, on_cycle=on_cycle)
+    verdict = judge(t, body.path)
+    print(f"{'DONE' if out.done else 'STOPPED'}: {out.why}")
+    print(f"{out.actions} actions, {out.hits} HIT!, {out.nils} NIL, {out.plans} plans, {out.replans} re-plans")
+    print(f"JUDGE (the true table): {'achieved' if verdict.ok else 'not achieved'}: {verdict.why}")
+    if args.output and frames:
+        from utak.render import save_animation
+
+        if str(args.output).lower().endswith(".png"):
+            frames[-1].save(args.output)
+        else:
+            save_animation(frames, args.output, fps=4.0)
+        print(f"wrote {args.output}")
+    return 0 if verdict.ok else 1
+
+
+def _frame(t: Any, model: Any, controller: Controller, cycle: Any, scale: int) -> Any:
+    from utak.ppa.picture import belief_image, side_by_side
+    from utak.ppa.projection import Projection
+    from utak.render import render
+
+    w, h = t.size
+    truth = render(t, scale=scale, fields=False).crop((0, 0, w * scale, h * scale))
+    plan = controller.last_plan
+    belief = belief_image(Projection.of(model), scale=scale, plan=plan)
+    return side_by_side(truth, belief, f"cycle {cycle.number}: {cycle.plan}")

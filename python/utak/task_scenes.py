@@ -133,9 +133,9 @@ def _with_object(w: World, shape: str, r: np.random.Generator) -> World | None:
             spots.append((int(i) + 2, int(j) + 2))
     if not spots:
         return None
-    i, j = spots[int(r.integers(len(spots)))]
-    d["objects"].append({"name": shape, "colour": "S", "movable": True, "polygon": (poly + [i, j]).tolist()})
-    d["description"] = (d.get("description") or "") + f" The {shape} is at ({i}, {j})."
+    at = spots[int(r.integers(len(spots)))]
+    d["objects"].append({"name": shape, "colour": "S", "movable": True, "polygon": (poly + list(at)).tolist()})
+    d["description"] = (d.get("description") or "") + f" The {shape} is at {at}."
     return World.from_dict(d)
 
 

@@ -37,7 +37,8 @@ import numpy as np
 from utak.ppa.act import heading, step_size
 from utak.ppa.body import check_body
 from utak.ppa.projection import Projection
-from utak.ppa.splan import Plan, SPlan, _grid, _remaining
+from utak.ppa.routes import grid_pts, remaining
+from utak.ppa.splan import Plan, SPlan
 from utak.ppa.world_model import WorldModel
 
 NEIGHBOURS = ((0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -1), (-1, 0), (-1, 1))
@@ -127,6 +128,8 @@ class Controller:
             raise ValueError(f"max_actions: {max_actions!r} must be a non-negative integer")
         model = WorldModel(self.method, noise=self.noise)
         splan = SPlan(self.task)
+        self._touch: list[str] = ["."] * 8
+        self._splan: SPlan | None = splan
         out = Run(self.task, model=model)
         bar = _bar(progress, max_actions)
         changes = self._perceive(body, model, splan)
@@ -185,9 +188,6 @@ class Controller:
         out.plans = splan.made
         return out
 
-    _touch: list[str] = ["."] * 8
-    _splan: SPlan | None = None
-
     def _perceive(self, body: Any, model: WorldModel, splan: SPlan) -> list[str]:
         r = body.retina()
         touch = list(body.tactile())
@@ -206,7 +206,7 @@ class Controller:
 
     def _next(self, plan: Plan, p: Projection) -> tuple[str, tuple[Any, ...]]:
         if plan.kind == "move" and plan.route is not None:
-            end = _grid(p, plan.route)[-1]
+            end = grid_pts(p, plan.route)[-1]
             if math.hypot(end[0] - p.utak[0], end[1] - p.utak[1]) < ARRIVED:
                 plan.route = None
         if plan.kind == "move" and plan.route is None:
@@ -219,7 +219,7 @@ class Controller:
                 return verb, (d,)
             return verb, tuple(args)
         assert plan.route is not None
-        pts = _remaining(_grid(p, plan.route), p.utak)
+        pts = remaining(grid_pts(p, plan.route), p.utak)
         for b in pts[1:]:
             d = math.hypot(b[0] - p.utak[0], b[1] - p.utak[1])
             if d > 0.05:

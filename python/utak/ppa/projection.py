@@ -89,11 +89,16 @@ class Projection:
         xs, ys = [s[0] for s in sq], [s[1] for s in sq]
         self.objects[name] = Node(name, (min(xs), min(ys), max(xs) + 1, max(ys) + 1), [], sq, shape, 1.0)
         self.polygons[name] = polygon
-        for i, j in sq:
-            g = self.to_grid((i, j))
-            if self.inside(g):
+        self.believe_occupied(sq)
+
+    def believe_occupied(self, squares: Any) -> None:
+        """Believe these frame squares occupied (all but Utak's own square)."""
+        here = self.square(self.utak)
+        for q in squares:
+            g = self.to_grid(q)
+            if self.inside(g) and g != here:
                 self.occupied[g[1], g[0]] = True
-        self._screen = None
+                self._screen = None
 
     def runs(self, occupied: npt.NDArray[np.bool_] | None = None) -> list[tuple[tuple[int, int], tuple[int, int]]]:
         """Occupied squares as row runs ``((i0, j), (i1, j + 1))``, corners of rectangles."""

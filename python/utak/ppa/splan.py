@@ -24,19 +24,14 @@ from typing import Any
 
 import numpy as np
 
+from utak import places
 from utak.ppa import goals
 from utak.ppa.carried import Carried
 from utak.ppa.projection import Projection, outline
+from utak.ppa.routes import STANDOFF, cell_steps, clearance, frame, frame_pts, grid_point, grid_pts, pull, remaining, route_free
 from utak.shape import NoPlan, find_path, plan_move
 from utak.tasks import noun
 
-#: The clearance Utak's legs keep from believed-occupied squares where the space allows: he
-#: knows where he is only to within his square until something pins him, so a rope pulled
-#: taut round a corner would graze it. Routes follow the skeleton (the middle of free space)
-#: and are pulled straight only as far as this clearance stays.
-CLEAR = 0.45
-#: Closer than this to a believed-occupied square, a walk first steps to his square's middle.
-STANDOFF = 0.3
 #: How far beyond an object "go round ... and return" first goes.
 ROUND_GAP = 1.5
 #: How near (squares, along the axes) Utak goes to a believed object to look at it closely.
@@ -103,17 +98,13 @@ class SPlan:
     def decide(self, p: Projection, holding: bool) -> Plan:
         """The plan to follow now: the current one while it stays valid, else a new one."""
         if self.start is None:
-            self.start = _frame(p, p.utak)
-        here = _frame(p, p.utak)
+            self.start = frame(p, p.utak)
+        here = frame(p, p.utak)
         if not self.trail or math.hypot(here[0] - self.trail[-1][0], here[1] - self.trail[-1][1]) > 0.05:
             self.trail.append(here)
         self.clock += 1
         self.bumped = {q: until for q, until in self.bumped.items() if until > self.clock}
-        for q in self.bumped:
-            g = p.to_grid(q)
-            if p.inside(g) and p.square(p.utak) != g:
-                p.occupied[g[1], g[0]] = True
-                p._screen = None
+        p.believe_occupied(self.bumped)
         if self.plan is not None and self._valid(p):
             return self.plan
         plan = self._make(p, holding)
@@ -125,7 +116,7 @@ class SPlan:
 
     def frame_position(self, p: Projection) -> tuple[float, float]:
         """Where Utak believes he is, in his frame."""
-        return _frame(p, p.utak)
+        return frame(p, p.utak)
 
     def grasped(self, node: Any) -> None:
         """Utak grasped ``node`` (a believed object): follow it by what he does. An object he
@@ -198,12 +189,12 @@ class SPlan:
             return bool(plan.actions)
         if plan.kind not in ("walk", "explore") or plan.route is None:
             return False
-        pts = _grid(p, plan.route)
+        pts = grid_pts(p, plan.route)
         end = pts[-1]
         if math.hypot(end[0] - p.utak[0], end[1] - p.utak[1]) < THERE:
             return False
-        pts = _remaining(pts, p.utak)
-        return _route_free(p, pts)
+        pts = remaining(pts, p.utak)
+        return route_free(p, pts)
 
     # -- making plans --------------------------------------------------------------------------
     def _make(self, p: Projection, holding: bool) -> Plan:
@@ -233,12 +224,10 @@ class SPlan:
                     return plan
             return self._explore(p, f"for a way to the {noun(place.obj)}")
         if place.kind in ("corner", "side"):
-            c = goals.corner(p, place.compass, _grid1(p, self.start))
+            c = goals.corner(p, place.compass, grid_point(p, self.start))
             if c is None:
                 return self._explore(p, f"for the {place.compass} {place.kind}")
             here = p.square(p.utak)
-            from utak import places
-
             sense = places.sense_of(place.compass)
             if places.near_place(here, c, sense, 1) and goals.wall_seen(p, c, place.compass):
                 return Plan("done", f"Utak is at the {place.compass} {place.kind}")
@@ -246,10 +235,8 @@ class SPlan:
             plan = self._walk(p, target, f"to the {place.compass} {place.kind}")
             return plan or self._explore(p, f"for a way to the {place.compass} {place.kind}")
         # the next room (or through the door)
-        from utak import places
-
         labels, count = places.rooms(p.occupied)
-        room0 = goals.start_room(p, labels, _grid1(p, self.start))
+        room0 = goals.start_room(p, labels, grid_point(p, self.start))
         mine = p.square(p.utak)
         if count >= 2:
             other = (labels >= 0) & (labels != room0)
@@ -279,7 +266,7 @@ class SPlan:
         centre = goals.centre(p.squares_of(name))
         what = f"the {noun(t.round)} ({name})"
         if t.ret:
-            s = _grid1(p, self.start)
+            s = grid_point(p, self.start)
             if not self.far_side:
                 far = self._far_point(p, name, s)
                 if far is None or math.hypot(far[0] - p.utak[0], far[1] - p.utak[1]) < THERE + 1:
@@ -302,11 +289,9 @@ class SPlan:
             plan = self._walk(p, s, f"back to the start round {what}", round_about=centre)
             return plan or self._explore(p, f"for a way round {what}")
         place = t.place
-        c = goals.corner(p, place.compass, _grid1(p, self.start))
+        c = goals.corner(p, place.compass, grid_point(p, self.start))
         if c is None:
             return self._explore(p, f"for the {place.compass} {place.kind}")
-        from utak import places
-
         sense = places.sense_of(place.compass)
         here = p.square(p.utak)
         if places.near_place(here, c, sense, 1) and goals.wall_seen(p, c, place.compass) and self._wound(p, centre):
@@ -318,7 +303,7 @@ class SPlan:
     def _wound(self, p: Projection, centre: tuple[float, float]) -> bool:
         """Whether the path walked so far, closed back to the start, winds round ``centre`` on
         the task's hand."""
-        return _winds(np.asarray(self.trail, float), _frame(p, centre), self.task.hand)
+        return _winds(np.asarray(self.trail, float), frame(p, centre), self.task.hand)
 
     def _far_point(self, p: Projection, name: str, start: tuple[float, float]) -> tuple[float, float] | None:
         sq = np.asarray(p.squares_of(name))
@@ -334,8 +319,8 @@ class SPlan:
         if name is None:
             return self._search(p, t.obj)
         if not self.anchored:
-            self.anchor = _frame(p, goals.centre(p.squares_of(name)))
-        anchor = _grid1(p, self.anchor)
+            self.anchor = frame(p, goals.centre(p.squares_of(name)))
+        anchor = grid_point(p, self.anchor)
         got = goals.region_for(p, name, t.place, anchor)
         if got is None:
             return self._explore(p, f"for {t.place} to push the {noun(t.obj)} into")
@@ -363,13 +348,13 @@ class SPlan:
             return look
         sq = set(p.squares_of(name))
         here = p.square(p.utak)
-        if here in sq or _clearance(p, p.utak) < STANDOFF:
+        if here in sq or clearance(p, p.utak) < STANDOFF:
             # the object lies over his square (it turned over it): step out before planning
             c = goals.centre(sorted(sq))
             out = [(here[0] + a, here[1] + b) for a in (-1, 0, 1) for b in (-1, 0, 1) if (a or b) and p.free((here[0] + a, here[1] + b)) and (here[0] + a, here[1] + b) not in sq]
             if out:
                 s = max(out, key=lambda q: (q[0] + 0.5 - c[0]) ** 2 + (q[1] + 0.5 - c[1]) ** 2)
-                return Plan("walk", f"step clear of the {noun(t.obj)} before planning the move", route=_frame_pts(p, np.array([p.utak, (s[0] + 0.5, s[1] + 0.5)])))
+                return Plan("walk", f"step clear of the {noun(t.obj)} before planning the move", route=frame_pts(p, np.array([p.utak, (s[0] + 0.5, s[1] + 0.5)])))
         why = ""
         try:
             table = p.tabletop(name)
@@ -478,7 +463,7 @@ class SPlan:
         scr = p.screen()
         start = p.utak
         lead: list[tuple[float, float]] = []
-        if _clearance(p, start) < STANDOFF:
+        if clearance(p, start) < STANDOFF:
             # Pressed against something (a HIT! pins him to its face): first back to the middle
             # of his square, so the route does not graze what stopped him.
             i, j = p.square(start)
@@ -493,8 +478,8 @@ class SPlan:
         for n, route in enumerate(routes):
             pts = pull(p, cell_steps(p, np.asarray(route.points, float), start, goal))
             pts = np.vstack([np.asarray(lead, float).reshape(-1, 2), pts])
-            route_f = _frame_pts(p, pts)
-            if round_about is not None and not _winds(np.vstack([np.asarray(self.trail, float), route_f]), _frame(p, round_about), self.task.hand):
+            route_f = frame_pts(p, pts)
+            if round_about is not None and not _winds(np.vstack([np.asarray(self.trail, float), route_f]), frame(p, round_about), self.task.hand):
                 continue
             which = f"route {n + 1} of {len(routes)} distinct, " if round_about is not None else ""
             return Plan(kind, why, route=route_f, description=f"{which}{len(pts) - 1} leg(s) along the skeleton, {route.skeletal_length:.1f} squares")
@@ -541,122 +526,5 @@ class SPlan:
 
 
 def _winds(path: np.ndarray, centre: tuple[float, float], hand: str | None) -> bool:
-    from utak import places
-
     w = places.winding(path, centre)
     return w != 0 and (hand is None or (w < 0) == (hand == "right"))
-
-
-def _frame(p: Projection, xy: tuple[float, float]) -> tuple[float, float]:
-    return float(xy[0] + p.origin[0]), float(xy[1] + p.origin[1])
-
-
-def _grid1(p: Projection, xy: tuple[float, float] | None) -> tuple[float, float]:
-    assert xy is not None
-    return float(xy[0] - p.origin[0]), float(xy[1] - p.origin[1])
-
-
-def _frame_pts(p: Projection, pts: np.ndarray) -> np.ndarray:
-    return pts + np.asarray(p.origin, float)
-
-
-def _grid(p: Projection, pts: np.ndarray) -> np.ndarray:
-    return pts - np.asarray(p.origin, float)
-
-
-def _remaining(pts: np.ndarray, here: tuple[float, float]) -> np.ndarray:
-    """The route from the leg nearest Utak on."""
-    if len(pts) < 2:
-        return pts
-    a, b = pts[:-1], pts[1:]
-    ab = b - a
-    t = np.clip(((np.asarray(here) - a) * ab).sum(1) / np.maximum((ab * ab).sum(1), 1e-12), 0, 1)
-    d = np.hypot(*(a + t[:, None] * ab - np.asarray(here)).T)
-    k = int(np.argmin(d))
-    return np.vstack([np.asarray(here)[None, :], pts[k + 1 :]])
-
-
-def cell_steps(p: Projection, pts: np.ndarray, start: tuple[float, float], goal: tuple[float, float]) -> np.ndarray:
-    """A skeletal route as the middles of the squares it crosses, each step to a square that
-    shares an edge with the last (a diagonal step goes round by the free side square)."""
-    seq: list[tuple[int, int]] = [p.square(start)]
-    for a, b in zip(pts[:-1], pts[1:]):
-        # an odd count of samples never lands on the corner a diagonal passes through
-        n = 2 * max(int(math.hypot(*(b - a)) / 0.2), 1) + 1
-        t = np.linspace(0, 1, n + 1)[1:]
-        for x, y in zip(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])):
-            c = (int(math.floor(x)), int(math.floor(y)))
-            last = seq[-1]
-            if c == last:
-                continue
-            if abs(c[0] - last[0]) + abs(c[1] - last[1]) == 2:
-                side = (c[0], last[1]) if p.free((c[0], last[1])) else (last[0], c[1])
-                seq.append(side)
-            seq.append(c)
-    out = [start] + [(i + 0.5, j + 0.5) for i, j in seq[1:-1]] + [goal]
-    return np.asarray(out, float)
-
-
-def pull(p: Projection, pts: np.ndarray, clear: float = CLEAR) -> np.ndarray:
-    """Pull a route straight as far as each leg keeps ``clear`` from believed-occupied
-    squares (a leg that cannot is kept as it was)."""
-    out = [pts[0]]
-    i, n = 0, len(pts)
-    while i < n - 1:
-        j = i + 1
-        while j + 1 < n and _leg_clear(p, pts[i], pts[j + 1], clear):
-            j += 1
-        out.append(pts[j])
-        i = j
-    return np.asarray(out, float)
-
-
-def _leg_clear(p: Projection, a: np.ndarray, b: np.ndarray, clear: float) -> bool:
-    n = max(int(math.hypot(*(b - a)) / 0.2), 1)
-    t = np.linspace(0, 1, n + 1)
-    x = a[0] + t * (b[0] - a[0])
-    y = a[1] + t * (b[1] - a[1])
-    w, h = p.size
-    i0, j0 = np.floor(x).astype(int), np.floor(y).astype(int)
-    for di in (-1, 0, 1):
-        for dj in (-1, 0, 1):
-            i, j = i0 + di, j0 + dj
-            inside = (i >= 0) & (j >= 0) & (i < w) & (j < h)
-            occ = np.ones(t.size, bool)
-            occ[inside] = p.occupied[j[inside], i[inside]]
-            dx = np.maximum.reduce([i - x, np.zeros_like(x), x - (i + 1)])
-            dy = np.maximum.reduce([j - y, np.zeros_like(y), y - (j + 1)])
-            if (occ & (np.hypot(dx, dy) < clear)).any():
-                return False
-    return True
-
-
-def _clearance(p: Projection, xy: tuple[float, float]) -> float:
-    """Distance from a grid point to the nearest believed-occupied square around it."""
-    i, j = p.square(xy)
-    best = 2.0
-    for a in (-1, 0, 1):
-        for b in (-1, 0, 1):
-            s = (i + a, j + b)
-            if p.free(s):
-                continue
-            dx = max(s[0] - xy[0], 0.0, xy[0] - (s[0] + 1))
-            dy = max(s[1] - xy[1], 0.0, xy[1] - (s[1] + 1))
-            best = min(best, math.hypot(dx, dy))
-    return best
-
-
-def _route_free(p: Projection, pts: np.ndarray) -> bool:
-    """Whether every square a route crosses is believed free."""
-    for a, b in zip(pts[:-1], pts[1:]):
-        n = max(int(math.hypot(*(b - a)) / 0.2), 1)
-        t = np.linspace(0, 1, n + 1)
-        x = a[0] + t * (b[0] - a[0])
-        y = a[1] + t * (b[1] - a[1])
-        i, j = np.floor(x).astype(int), np.floor(y).astype(int)
-        w, h = p.size
-        if ((i < 0) | (j < 0) | (i >= w) | (j >= h)).any():
-            return False
-        if p.occupied[j, i].any():
-            return False
-    return True

@@ -32,24 +32,6 @@ from utak.tasks import FAMILIES, Judge, occupied, parse
 NOISE = (0.05, math.radians(2))
 
 
-class Recorder(TabletopBody):
-    __slots__ = ("path",)
-
-    def __init__(self, t: Any) -> None:
-        super().__init__(t)
-        self.path = [t.position]
-
-    def slide(self, distance: float, direction: Any) -> Any:
-        r = super().slide(distance, direction)
-        self.path.append(self._sim.position)
-        return r
-
-    def pushto(self, distance: float, direction: Any) -> Any:
-        r = super().pushto(distance, direction)
-        self.path.append(self._sim.position)
-        return r
-
-
 def omniscient(world: Any, text: str) -> int | None:
     """Actions of SPLAN's first plan made on the true world (None if it makes none)."""
     t = utak.Tabletop(world)
@@ -104,11 +86,12 @@ def episode(args: tuple[str, int, bool]) -> dict[str, Any]:
     t = utak.Tabletop(world, noise=noise, seed=seed)
     t0 = t.copy()
     judge = Judge(parse(text), t)
-    body = Recorder(t)
+    path: list[tuple[float, float]] = []
+    body = TabletopBody(t, trace=path)
     start = time.perf_counter()
     run = Controller(text, noise=noise or (0.0, 0.0)).run(body, max_actions=400)
     dt = time.perf_counter() - start
-    ok = judge(t, body.path).ok
+    ok = judge(t, path).ok
     return dict(
         family=family, seed=seed, noisy=noisy, ok=ok, claimed=run.done, false=run.done and not ok, actions=run.actions,
         hits=run.hits, replans=run.replans, iou=iou(run.model, t0, t), omni=omniscient(world, text),

@@ -34,26 +34,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(run=run)
 
 
-class _Recorder(TabletopBody):
-    """The usual body, also noting the true position after each motion (for the judge)."""
-
-    __slots__ = ("path",)
-
-    def __init__(self, t: Any) -> None:
-        super().__init__(t)
-        self.path = [t.position]
-
-    def slide(self, distance: float, direction: Any) -> Any:
-        r = super().slide(distance, direction)
-        self.path.append(self._sim.position)
-        return r
-
-    def pushto(self, distance: float, direction: Any) -> Any:
-        r = super().pushto(distance, direction)
-        self.path.append(self._sim.position)
-        return r
-
-
 def _noise(text: str | None) -> tuple[float, float] | None:
     if text is None:
         return None
@@ -74,7 +54,8 @@ def run(args: argparse.Namespace) -> int:
     noise = _noise(args.noise)
     t = utak.Tabletop(world, noise=noise, seed=args.seed)
     judge = Judge(task, t)  # an object the world cannot have fails here, before any action
-    body = _Recorder(t)
+    path: list[tuple[float, float]] = []
+    body = TabletopBody(t, trace=path)
     frames: list[Any] = []
 
     def on_cycle(cycle: Any, model: Any) -> None:
@@ -86,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
     controller = Controller(task, method=args.method, noise=noise or (0.0, 0.0))
     print(f"TASK: {task.text}\nGOAL: {task.goal}")
     out = controller.run(body, max_actions=args.max_actions, progress=args.quiet, on_cycle=on_cycle)
-    verdict = judge(t, body.path)
+    verdict = judge(t, path)
     print(f"{'DONE' if out.done else 'STOPPED'}: {out.why}")
     print(f"{out.actions} actions, {out.hits} HIT!, {out.nils} NIL, {out.plans} plans, {out.replans} re-plans")
     print(f"JUDGE (the true table): {'achieved' if verdict.ok else 'not achieved'}: {verdict.why}")

@@ -74,16 +74,28 @@ class TabletopBody:
     ----------
     tabletop
         A :class:`utak.Tabletop`; the body keeps it out of reach.
+    trace
+        A list the caller keeps: Utak's true position is appended to it at the start and
+        after every slide and push, for a judge (:class:`utak.tasks.Judge`) to read after the
+        run. The controller is never given it.
     """
 
-    __slots__ = ("_sim",)
+    __slots__ = ("_sim", "_trace")
 
-    def __init__(self, tabletop: Any) -> None:
+    def __init__(self, tabletop: Any, trace: list[tuple[float, float]] | None = None) -> None:
         self._sim = tabletop
+        self._trace = trace
+        if trace is not None:
+            trace.append(tabletop.position)
+
+    def _moved(self, r: Any) -> Any:
+        if self._trace is not None:
+            self._trace.append(self._sim.position)
+        return r
 
     def slide(self, distance: float, direction: Any) -> Any:
         """Slide free Utak (see :meth:`utak.Tabletop.slide`)."""
-        return self._sim.slide(distance, direction)
+        return self._moved(self._sim.slide(distance, direction))
 
     def hold(self, direction: Any = None) -> Any:
         """Grasp an adjacent movable object."""
@@ -95,7 +107,7 @@ class TabletopBody:
 
     def pushto(self, distance: float, direction: Any) -> Any:
         """Translate Utak with what he holds."""
-        return self._sim.pushto(distance, direction)
+        return self._moved(self._sim.pushto(distance, direction))
 
     def turn(self, radians: float) -> Any:
         """Rotate Utak with what he holds (radians, clockwise)."""

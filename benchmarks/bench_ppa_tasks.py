@@ -7,7 +7,7 @@ actions used against an omniscient planner's (SPLAN's first plan made on the tru
 SHAPE routes for Utak, ``plan_move`` for the object), HIT! answers, re-plans, and the world
 model's IoU with the truth over the squares it has seen, at the end.
 
-    .venv/bin/python benchmarks/bench_ppa_tasks.py [--seeds 50] [--jobs 2] [--families a,b]
+    .venv/bin/python benchmarks/bench_ppa_tasks.py [--seeds 50] [--push-seeds 20] [--jobs 2] [--families a,b]
 """
 
 from __future__ import annotations
@@ -120,7 +120,8 @@ def cycle_cost() -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--seeds", type=int, default=50)
+    ap.add_argument("--seeds", type=int, default=50, help="worlds per go family")
+    ap.add_argument("--push-seeds", type=int, default=None, help="worlds per push family (default: --seeds)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--families", default=",".join(FAMILIES))
     ap.add_argument("--no-cycles", action="store_true")
@@ -128,10 +129,13 @@ def main() -> None:
     if not args.no_cycles:
         cycle_cost()
     fams = args.families.split(",")
-    jobs = [(f, s, noisy) for noisy in (False, True) for f in fams for s in range(args.seeds)]
+    def seeds(f: str) -> int:
+        return args.seeds if f.startswith("go") or args.push_seeds is None else args.push_seeds
+
+    jobs = [(f, s, noisy) for noisy in (False, True) for f in fams for s in range(seeds(f))]
     with ProcessPoolExecutor(args.jobs) as ex:
         res = list(tqdm(ex.map(episode, jobs, chunksize=1), total=len(jobs), unit="episode"))
-    print(f"\n{args.seeds} seeded worlds per family; noise: {NOISE[0]:.0%} of the amount, {math.degrees(NOISE[1]):.0f} degrees")
+    print(f"\nseeded worlds per family: {args.seeds} (go), {seeds('push-room')} (push); noise: {NOISE[0]:.0%} of the amount, {math.degrees(NOISE[1]):.0f} degrees")
     print(f"{'family':>20} {'noise':>5} {'success':>8} {'false':>6} {'actions':>8} {'omni':>5} {'HIT!':>5} {'replans':>8} {'IoU':>6} {'ms/act':>7} {'s/ep':>6}")
     for noisy in (False, True):
         for f in fams:

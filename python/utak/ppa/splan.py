@@ -45,9 +45,15 @@ THERE = 1.0
 BUMP_REACH = 0.3
 BUMP_TURN = 0.1
 BUMP_MEMORY = 25
+#: How far a held object that was stopped is drawn back before Utak lets go and plans anew,
+#: so that the next plan does not start wedged against what stopped it.
+BACK_OFF = 0.3
+BACK_TURN = math.radians(3)
 #: States each lattice of an object-moving plan may expand (a count, not seconds, so that a
 #: run replays exactly on any machine).
 PLAN_STATES = 25_000
+#: How many times longer the search for the nearest region goes when the budget ran out.
+LONG_SEARCH = 4
 #: Object-moving plans tried before the task is given up (each after a failed one).
 MAX_MOVES = 6
 #: Little-known squares tried as exploration targets per cycle.
@@ -79,6 +85,7 @@ class SPlan:
         self.exclude: set[str] = set()
         self.target: str | None = None
         self.far_side = False
+        self.backoff: tuple[Any, ...] | None = None
         self.nils: dict[str, int] = {}
         self.anchored = False
         self.seen_whole = True  # False while the object is known only by dead reckoning
@@ -147,6 +154,10 @@ class SPlan:
         """A HIT!: whatever stopped the motion is just ahead, seen or not. The squares it must
         be in are believed occupied for a while (:data:`BUMP_MEMORY` cycles): for a slide the
         square ahead of Utak, for a push those the carried object was about to enter."""
+        if action == "pushto":
+            self.backoff = ("pushto", BACK_OFF, direction + math.pi)
+        elif action in ("turn", "turnd"):
+            self.backoff = ("turn", -math.copysign(BACK_TURN, direction))
         u = np.array([math.sin(direction), math.cos(direction)])
         ahead = np.asarray(at, float) + (achieved + BUMP_REACH) * u
         own = (int(math.floor(at[0])), int(math.floor(at[1])))
@@ -200,6 +211,10 @@ class SPlan:
     def _make(self, p: Projection, holding: bool) -> Plan:
         t = self.task
         if holding:
+            back = self.backoff
+            self.backoff = None
+            if back is not None:
+                return Plan("move", "back off what stopped the object, let go, and plan anew", actions=[back, ("letgo",)])
             return Plan("move", "let go before planning anew", actions=[("letgo",)])
         if t.verb == "push":
             return self._push(p)
@@ -343,7 +358,7 @@ class SPlan:
                 return look
         if not regions:
             return self._explore(p, f"for a place {t.place} to push the {noun(t.obj)} into", name)
-        look = self._look(p, goals.unsure_between(p, p.squares_of(name), regions[0]), f"at the way to {t.place} before moving the {noun(t.obj)}")
+        look = self._look(p, goals.unsure_between(p, p.squares_of(name), regions[0], walls=True), f"at the way to {t.place} before moving the {noun(t.obj)}")
         if look is not None:
             return look
         sq = set(p.squares_of(name))
@@ -360,12 +375,18 @@ class SPlan:
             table = p.tabletop(name)
         except ValueError as e:
             return self._explore(p, f"because the believed world is not a world ({e})", name)
-        for region in regions:
+        for k, region in enumerate(regions):
             try:
                 mp = plan_move(table, name, region, max_expansions=PLAN_STATES)
             except NoPlan as e:
                 why = str(e)
-                continue
+                if k > 0 or "budget" not in why:
+                    continue
+                try:  # a way may exist that the small budget did not reach: search longer, once
+                    mp = plan_move(table, name, region, max_expansions=PLAN_STATES * LONG_SEARCH)
+                except NoPlan as e2:
+                    why = str(e2)
+                    continue
             except ValueError as e:
                 return self._explore(p, f"because the believed {name} cannot be planned with ({e})", name)
             if not any(a[0] in ("pushto", "turn") for a in mp.actions):

@@ -30,7 +30,7 @@ def test_run_solves_the_default_task_and_draws_it(tmp_path, capsys: pytest.Captu
     assert main(["run", "-o", str(out_gif), "--scale", "3"]) == 0
     out = capsys.readouterr().out
     assert "TASK: Go round the square object to the south-east corner" in out
-    assert "cycle 1: RTI-2" in out and "PLAN-1 (new)" in out and "ACT: (SLIDE" in out
+    assert "cycle 1: RTI-2 -> WM-1" in out and "PLAN-1 (new)" in out and "ACT: (SLIDE" in out
     assert "JUDGE (the true table): achieved" in out
     from PIL import Image
 

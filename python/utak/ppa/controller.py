@@ -60,11 +60,13 @@ class Cycle:
     plan: str
     action: str
     answer: str
+    model: int = 1
 
     def text(self) -> str:
-        """The cycle in the thesis's layout."""
-        lines = [f"cycle {self.number}: RTI-{self.impression}"]
-        lines += [f"  WM: {c}" for c in self.changes]
+        """The cycle in the thesis's layout: the impression, the world model it made (WM-n,
+        numbered anew whenever it changed), the plan and the action."""
+        lines = [f"cycle {self.number}: RTI-{self.impression} -> WM-{self.model}"]
+        lines += [f"  WM-{self.model}: {c}" for c in self.changes]
         lines.append(f"  {self.plan}")
         if self.action:
             lines.append(f"  ACT: {self.action} -> {self.answer}")
@@ -127,9 +129,10 @@ class Controller:
         if isinstance(max_actions, bool) or not isinstance(max_actions, int) or max_actions < 0:
             raise ValueError(f"max_actions: {max_actions!r} must be a non-negative integer")
         model = WorldModel(self.method, noise=self.noise)
-        splan = SPlan(self.task)
+        splan = SPlan(self.task, noisy=self.noise != (0.0, 0.0))
         self._touch: list[str] = ["."] * 8
         self._splan: SPlan | None = splan
+        self._snapshot: Any = None
         out = Run(self.task, model=model)
         bar = _bar(progress, max_actions)
         changes = self._perceive(body, model, splan)
@@ -192,6 +195,10 @@ class Controller:
         r = body.retina()
         touch = list(body.tactile())
         self._touch, self._splan = touch, splan
+        levels = np.asarray(r.levels)
+        if self._snapshot is None:
+            self._snapshot = levels.copy()  # what he saw where he started, for coming back
+        splan.home_match = float(np.mean(levels == self._snapshot)) if levels.shape == self._snapshot.shape else 0.0
         p = model.perceive(r.levels, r.fields, touch)
         splan.touching = self._touches_target(model, splan, touch)
         return list(p.events)
@@ -273,7 +280,9 @@ class Controller:
         return True
 
     def _record(self, out: Run, changes: list[str], plan: str, action: str, answer: str, model: WorldModel, on_cycle: Any) -> None:
-        c = Cycle(len(out.cycles) + 1, model.perceptions[-1].stamp if model.perceptions else 0, changes, plan, action, answer)
+        last = out.cycles[-1].model if out.cycles else 0
+        wm = last + 1 if changes or not out.cycles else last
+        c = Cycle(len(out.cycles) + 1, model.perceptions[-1].stamp if model.perceptions else 0, changes, plan, action, answer, wm)
         out.cycles.append(c)
         if on_cycle is not None:
             on_cycle(c, model)

@@ -32,10 +32,11 @@ WALL_SEEN = 0.5
 #: Least confidence in the squares between an object and its goal before it is moved: the
 #: fovea's, as a doorway a square off in the belief would stop the object in it.
 LOOK_CONFIDENT = 0.99
-#: The margin, in squares, by which the world model must find an object in the next room or
-#: out of sight before it says so: it may be a square out, and a run must never claim what
-#: the truth refuses.
-SURE = 1
+#: The margins, in squares, by which the world model must find an object in the next room, or
+#: out of sight, before it says so: it may be a square out (more under noise), and a run must
+#: never claim what the truth refuses.
+SURE = 2
+SIGHT_SURE = 1
 #: Squares kept between "out of sight" and what the world model believes visible, so that a
 #: wall a square off in the belief does not bring the object back into sight.
 SIGHT_MARGIN = 2
@@ -197,7 +198,7 @@ def region_for(p: Projection, name: str, place: Any, anchor: tuple[float, float]
 
         def done(s: list[tuple[int, int]]) -> bool:
             best = max(s, key=lambda q: sense[0] * q[0] + sense[1] * q[1])
-            return places.near_place(best, c, sense)  # type: ignore[arg-type]
+            return places.near_place(best, c, sense, places.NEAR - 1)  # type: ignore[arg-type]
 
     elif place.kind in ("room", "door"):
         if count < 2:
@@ -214,7 +215,7 @@ def region_for(p: Projection, name: str, place: Any, anchor: tuple[float, float]
         seen = places.visible(occ & (p.confidence >= WALL_SEEN), anchor)
         bad = occ | apart | grow(seen, SIGHT_MARGIN)
 
-        near = grow(seen, SURE)
+        near = grow(seen, SIGHT_SURE)
 
         def done(s: list[tuple[int, int]]) -> bool:
             return not any(bool(near[j, i]) for i, j in s)

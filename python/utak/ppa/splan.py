@@ -38,8 +38,17 @@ ROUND_GAP = 1.5
 INSPECT = 3.0
 #: Distinct routes SHAPE offers when one must go round an object.
 ROUTES = 4
-#: How close to a waypoint or place counts as there.
+#: How close to a waypoint or place counts as there; how close to the start counts as back
+#: (the judge allows 1.5: the world model may be a little out).
 THERE = 1.0
+HOME = 0.5
+#: Share of the retina's fields that must see what they saw at the start for Utak to be back
+#: (the impression is a function of his square: all of them means the same square).
+HOME_MATCH = 0.99
+#: Offsets from the believed start tried when he is back but does not see what he saw.
+HOME_STEPS = ((1, 0), (0, 1), (-1, 0), (0, -1), (1, 1), (-1, 1), (-1, -1), (1, -1), (2, 0), (0, 2), (-2, 0), (0, -2))
+#: How deep into the next room (squares free all round) Utak goes before he says he is in it.
+DEEP = 3
 #: How far ahead of a halted motion the obstruction is looked for, and for how many cycles
 #: the squares it must be in stay believed occupied.
 BUMP_REACH = 0.3
@@ -76,15 +85,20 @@ class Plan:
 
 
 class SPlan:
-    """The planner for one task (a :class:`utak.tasks.Task`)."""
+    """The planner for one task (a :class:`utak.tasks.Task`); ``noisy`` when Utak's motions are
+    assumed inexact."""
 
-    def __init__(self, task: Any) -> None:
+    def __init__(self, task: Any, noisy: bool = False) -> None:
         self.task = task
+        self.noisy = noisy  # motions are not exact: dead reckoning alone proves nothing
         self.plan: Plan | None = None
         self.made = 0
         self.exclude: set[str] = set()
         self.target: str | None = None
         self.far_side = False
+        self.home_match = 1.0  # share of fields seeing what they saw at the start
+        self.homing = 0
+        self.start_tries: list[tuple[float, float]] = []
         self.backoff: tuple[Any, ...] | None = None
         self.nils: dict[str, int] = {}
         self.anchored = False
@@ -255,9 +269,9 @@ class SPlan:
         mine = p.square(p.utak)
         if count >= 2:
             other = (labels >= 0) & (labels != room0)
-            core = goals.boxes_free(p.occupied, 5, 5)
+            core = goals.boxes_free(p.occupied, 2 * DEEP + 1, 2 * DEEP + 1)
             cand = np.zeros_like(other)
-            cand[2:, 2:] = core[:-2, :-2]
+            cand[DEEP:, DEEP:] = core[:-DEEP, :-DEEP]
             cand &= other
             if p.inside(mine) and labels[mine[1], mine[0]] not in (-1, room0) and cand[mine[1], mine[0]]:
                 return Plan("done", "Utak is in the next room")
@@ -281,7 +295,7 @@ class SPlan:
         centre = goals.centre(p.squares_of(name))
         what = f"the {noun(t.round)} ({name})"
         if t.ret:
-            s = grid_point(p, self.start)
+            s = grid_point(p, self.start_tries[-1] if self.start_tries else self.start)
             if not self.far_side:
                 far = self._far_point(p, name, s)
                 if far is None or math.hypot(far[0] - p.utak[0], far[1] - p.utak[1]) < THERE + 1:
@@ -299,8 +313,13 @@ class SPlan:
                     if plan is not None:
                         return plan
                     self.far_side = True
-            if math.hypot(s[0] - p.utak[0], s[1] - p.utak[1]) < THERE and self._wound(p, centre):
-                return Plan("done", f"Utak went round {what} and is back where he started")
+            if math.hypot(s[0] - p.utak[0], s[1] - p.utak[1]) < HOME and self._wound(p, centre):
+                if self.home_match >= HOME_MATCH:
+                    return Plan("done", f"Utak went round {what} and is back where he started (he sees what he saw there)")
+                home = self._home_search(p)
+                if home is not None:
+                    return home
+                return Plan("impossible", f"Utak went round {what} but cannot find where he started: what he sees there differs from what he saw")
             plan = self._walk(p, s, f"back to the start round {what}", round_about=centre)
             return plan or self._explore(p, f"for a way round {what}")
         place = t.place
@@ -314,6 +333,22 @@ class SPlan:
         target = (c[0] + 0.5 - 0.5 * sense[0], c[1] + 0.5 - 0.5 * sense[1])
         plan = self._walk(p, target, f"round {what} to the {place.compass} {place.kind}", round_about=centre)
         return plan or self._explore(p, f"for a way round {what}")
+
+    def _home_search(self, p: Projection) -> Plan | None:
+        """Back where he believes he started, Utak does not see what he saw there: he is a
+        square or so out. He tries the squares round the believed start in turn (visual
+        homing), one short walk each."""
+        s = grid_point(p, self.start)
+        while self.homing < len(HOME_STEPS):
+            dx, dy = HOME_STEPS[self.homing]
+            self.homing += 1
+            spot = (s[0] + dx, s[1] + dy)
+            if p.free(p.square(spot)):
+                plan = self._walk(p, spot, "look for the start: what he sees differs from what he saw there")
+                if plan is not None:
+                    self.start_tries.append(frame(p, spot))
+                    return plan
+        return None
 
     def _wound(self, p: Projection, centre: tuple[float, float]) -> bool:
         """Whether the path walked so far, closed back to the start, winds round ``centre`` on
@@ -343,7 +378,7 @@ class SPlan:
         if done(p.squares_of(name)):
             if self.seen_whole:
                 return Plan("done", f"the {noun(t.obj)} ({name}) is {t.place} in the world model")
-            if all(p.confidence[j, i] >= goals.CONFIDENT for i, j in p.squares_of(name)):
+            if not self.noisy and all(p.confidence[j, i] >= goals.CONFIDENT for i, j in p.squares_of(name)):
                 return Plan("done", f"the {noun(t.obj)} is {t.place}: the world model sees it where Utak put it, against what it touches")
             look = self._look_around(p, name, f"to see the {noun(t.obj)} apart from what it touches")
             if look is not None:
@@ -516,7 +551,7 @@ class SPlan:
             if key in self.explored:
                 continue
             tried += 1
-            plan = self._walk(p, xy, f"explore {why}", "explore")
+            plan = self._walk(p, xy, why, "explore")
             if plan is not None:
                 self.explored.add(key)
                 return plan

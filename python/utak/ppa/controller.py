@@ -243,7 +243,7 @@ class Controller:
         if k0 is not None and touch[k0] != ".":
             return planned
         name = self._splan.target if self._splan is not None else None
-        if name is not None and name in p.objects:
+        if name is not None and name in p.believed:
             sq = set(p.squares_of(name))
             i, j = p.square(p.utak)
             for k, d in enumerate(NEIGHBOURS):
@@ -258,7 +258,7 @@ class Controller:
 
     def _towards_target(self, p: Projection) -> float:
         name = self._splan.target if self._splan is not None else None
-        if name is None or name not in p.objects:
+        if name is None or name not in p.believed:
             return 0.0
         sq = np.asarray(p.squares_of(name), float) + 0.5
         k = int(np.argmin(np.hypot(sq[:, 0] - p.utak[0], sq[:, 1] - p.utak[1])))

@@ -79,7 +79,7 @@ def find_object(p: Projection, word: str, exclude: set[str], looked: set[str] = 
     Only an object known with the fovea's confidence (:data:`LOOK_CONFIDENT`), or one Utak
     has gone to look at (``looked``), is named: seen coarsely, a brick may pass for a square."""
     cands = []
-    for name, node in p.objects.items():
+    for name, node in p.believed.items():
         if name in exclude or not node.squares or len(node.squares) > MAX_OBJECT and word != "any":
             continue
         if node.confidence < LOOK_CONFIDENT and name not in looked:
@@ -102,7 +102,7 @@ def lookalikes(p: Projection, skip: set[str]) -> list[str]:
     """Believed objects, nearest first, that might turn out to be the object sought when seen
     closely: small enough, not against two sides of the floor, and not ``skip``."""
     out = []
-    for name, node in p.objects.items():
+    for name, node in p.believed.items():
         if name in skip or not node.squares or len(node.squares) > MAX_OBJECT or len(node.against) > 1:
             continue
         c = centre(p.squares_of(name))

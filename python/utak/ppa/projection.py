@@ -4,8 +4,8 @@ A :class:`Projection` is one snapshot of the world model's belief over its recta
 *grid coordinates*: square ``(i, j)`` of the arrays covers ``[i, i+1] x [j, j+1]`` and is the
 frame square ``(i + i0, j + j0)`` (``origin = (i0, j0)``). From it come a SHAPE
 :class:`~utak.shape.Screen` (believed-occupied squares as rectangles, one per run of a row)
-and a believed :class:`~utak.Tabletop` for :func:`~utak.shape.plan_move`, with the object to
-move as the one movable polygon.
+and the believed world as a TABLETOP state for :func:`~utak.shape.plan_move` (built from the
+belief alone), with the object to move as the one movable polygon.
 
 >>> import numpy as np
 >>> occ = np.zeros((6, 8), bool); occ[0, :] = occ[-1, :] = occ[:, 0] = occ[:, -1] = True
@@ -31,7 +31,7 @@ from utak.ppa.tree import Node
 @dataclass
 class Projection:
     """Belief (``occupied``), ``confidence``, ``origin`` of the grid in Utak's frame, Utak's
-    believed position ``utak`` in grid coordinates, the believed objects by name, and
+    believed position ``utak`` in grid coordinates, the ``believed`` objects by name, and
     ``polygons`` (frame coordinates) for objects known better by what Utak did to them than
     by their boundary (:mod:`utak.ppa.carried`)."""
 
@@ -39,7 +39,7 @@ class Projection:
     confidence: npt.NDArray[np.float32]
     origin: tuple[int, int]
     utak: tuple[float, float]
-    objects: dict[str, Node]
+    believed: dict[str, Node]
     polygons: dict[str, Any] = field(default_factory=dict)
     _screen: Any = field(default=None, repr=False)
 
@@ -49,8 +49,8 @@ class Projection:
         g = model.grids()
         x, y = model.believed_position
         o = g.origin
-        objects = {k: v for k, v in model.nodes.items() if k != "$floor"}
-        return cls(g.belief.copy(), g.confidence, o, (x - o[0], y - o[1]), objects)
+        believed = {k: v for k, v in model.nodes.items() if k != "$floor"}
+        return cls(g.belief.copy(), g.confidence, o, (x - o[0], y - o[1]), believed)
 
     @property
     def size(self) -> tuple[int, int]:
@@ -63,7 +63,7 @@ class Projection:
 
     def squares_of(self, name: str) -> list[tuple[int, int]]:
         """A believed object's squares, in grid coordinates, sorted."""
-        return sorted(self.to_grid(s) for s in self.objects[name].squares)
+        return sorted(self.to_grid(s) for s in self.believed[name].squares)
 
     def square(self, xy: tuple[float, float]) -> tuple[int, int]:
         """The grid square holding a grid point."""
@@ -82,12 +82,12 @@ class Projection:
         occupied and named ``name``, taken from whatever other object held them."""
         from dataclasses import replace
 
-        for k, node in list(self.objects.items()):
+        for k, node in list(self.believed.items()):
             if k != name and node.squares & squares:
-                self.objects[k] = replace(node, squares=node.squares - squares)
+                self.believed[k] = replace(node, squares=node.squares - squares)
         sq = frozenset(squares)
         xs, ys = [s[0] for s in sq], [s[1] for s in sq]
-        self.objects[name] = Node(name, (min(xs), min(ys), max(xs) + 1, max(ys) + 1), [], sq, shape, 1.0)
+        self.believed[name] = Node(name, (min(xs), min(ys), max(xs) + 1, max(ys) + 1), [], sq, shape, 1.0)
         self.polygons[name] = polygon
         self.believe_occupied(sq)
 
@@ -131,7 +131,7 @@ class Projection:
         for i, j in self.squares_of(movable):
             occ[j, i] = False
         occ[0, :] = occ[-1, :] = occ[:, 0] = occ[:, -1] = False  # the verge covers them
-        node = self.objects[movable]
+        node = self.believed[movable]
         if movable in self.polygons:
             poly = (self.polygons[movable] - self.origin).tolist()
         else:

@@ -492,9 +492,9 @@ class SPlan:
         where dead reckoning puts it, if perception shows it whole; else the carried polygon."""
         if self.carried is not None:
             sq = self.carried.squares()
-            best = max(p.objects, key=lambda k: len(p.objects[k].squares & sq), default=None)
+            best = max(p.believed, key=lambda k: len(p.believed[k].squares & sq), default=None)
             if best is not None:
-                node = p.objects[best]
+                node = p.believed[best]
                 # seen whole: where dead reckoning has it, and no bigger than it is (not merged
                 # with what it touches); its shape may have turned off the grid
                 n = len(node.squares)
@@ -508,7 +508,7 @@ class SPlan:
             p.carry(self.carried.name, self.carried.polygon, sq, word or "irregular")
             self.target = self.carried.name
             return self.target
-        if self.target is not None and self.target in p.objects and self.target not in self.exclude:
+        if self.target is not None and self.target in p.believed and self.target not in self.exclude:
             return self.target
         self.target = goals.find_object(p, word or "any", self.exclude, self.inspected)
         return self.target
@@ -566,7 +566,7 @@ class SPlan:
 
     def _look_around(self, p: Projection, name: str, why: str) -> Plan | None:
         """A walk to the next side of an object (N, E, S, W in turn), to see it anew."""
-        if name not in p.objects:
+        if name not in p.believed:
             return None
         sq = np.asarray(p.squares_of(name))
         lo, hi = sq.min(0) - INSPECT, sq.max(0) + 1 + INSPECT

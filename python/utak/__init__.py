@@ -4,8 +4,8 @@ TABLETOP (the world), UTAK (the robot's body and senses), SHAPE (the skeleton pl
 PPA (the perceive-plan-act controller). See the README and ``docs/glossary.md``.
 """
 
-from utak import shape
-from utak._core import ActionResult, RetinalImpression, __version__
+from utak import limits, shape
+from utak._core import ActionResult, MemoryLimitError, RetinalImpression, __version__
 from utak.errors import PlanError
 from utak.skel import Skeleton, skeleton
 from utak.tabletop import Tabletop
@@ -13,6 +13,7 @@ from utak.world import World, WorldError, WorldObject
 
 __all__ = [
     "ActionResult",
+    "MemoryLimitError",
     "PlanError",
     "RetinalImpression",
     "Skeleton",
@@ -21,6 +22,7 @@ __all__ = [
     "WorldError",
     "WorldObject",
     "__version__",
+    "limits",
     "shape",
     "skeleton",
 ]

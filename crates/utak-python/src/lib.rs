@@ -3,6 +3,7 @@
 //! One file per topic, each with a `register` function; nothing here computes anything.
 use pyo3::prelude::*;
 
+mod budget;
 mod moving;
 mod ppa;
 mod senses;
@@ -13,6 +14,7 @@ mod tabletop;
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    budget::register(m)?;
     tabletop::register(m)?;
     senses::register(m)?;
     skeleton::register(m)?;

@@ -59,6 +59,11 @@ fn plan_move_core(
     if let Some(m) = max_expansions {
         opts.max_expansions = m;
     }
+    crate::budget::check_cells(
+        "the object mover's lattices over the TABLE",
+        core.inner.width() as f64 * core.inner.height() as f64,
+        crate::budget::GRID_PER_CELL,
+    )?;
     let t = core.inner.clone();
     match py.detach(move || plan_move(&t, k, &goal, &opts)) {
         Ok(p) => Ok((

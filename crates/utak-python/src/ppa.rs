@@ -243,6 +243,7 @@ fn find_regions_core<'py>(
     origin: (i32, i32),
 ) -> PyResult<(Bound<'py, PyArray2<i64>>, Vec<Reg>)> {
     let (h, w) = (class.shape()[0], class.shape()[1]);
+    crate::budget::check_cells("the region finder's grid", w as f64 * h as f64, crate::budget::GRID_PER_CELL)?;
     if evidence.shape() != [h, w, 2] {
         return Err(PyValueError::new_err(format!(
             "evidence has shape {:?}, expected ({h}, {w}, 2)",
@@ -317,9 +318,10 @@ fn find_regions_core<'py>(
     Ok((labels, regs))
 }
 
-fn bool_grid(a: &numpy::PyReadonlyArray2<'_, bool>) -> (usize, usize, Vec<bool>) {
+fn bool_grid(a: &numpy::PyReadonlyArray2<'_, bool>) -> PyResult<(usize, usize, Vec<bool>)> {
     let (h, w) = (a.shape()[0], a.shape()[1]);
-    (w, h, a.as_array().iter().copied().collect())
+    crate::budget::check_cells(&format!("a pass over a {w} x {h} grid"), w as f64 * h as f64, crate::budget::GRID_PER_CELL)?;
+    Ok((w, h, a.as_array().iter().copied().collect()))
 }
 
 /// Room labels of an occupancy grid (`utak_ppa::rooms`): (labels (h, w) int32, count).
@@ -331,7 +333,7 @@ fn rooms_core<'py>(
     door_max: u32,
     min_core: usize,
 ) -> PyResult<(Bound<'py, PyArray2<i32>>, usize)> {
-    let (w, h, occ) = bool_grid(&occupied);
+    let (w, h, occ) = bool_grid(&occupied)?;
     let r = py.detach(|| rooms(&occ, w, h, door_max, min_core));
     let out = PyArray2::<i32>::zeros(py, [h, w], false);
     unsafe { out.as_slice_mut()?.copy_from_slice(&r.labels) };
@@ -350,7 +352,7 @@ fn visible_core<'py>(
             "point {point:?}: not a finite point"
         )));
     }
-    let (w, h, occ) = bool_grid(&occupied);
+    let (w, h, occ) = bool_grid(&occupied)?;
     let v = py.detach(|| visible_from(&occ, w, h, point));
     let out = PyArray2::<bool>::zeros(py, [h, w], false);
     unsafe { out.as_slice_mut()?.copy_from_slice(&v) };

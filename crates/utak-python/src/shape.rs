@@ -163,6 +163,25 @@ impl PyRoute {
     }
 }
 
+/// A start or goal the planners accept, as its cell: finite, in the window and outside
+/// every obstacle (find_path, astar and exact_path refuse the same points alike).
+fn endpoint(scr: &Screen, p: (f64, f64), what: &str) -> PyResult<(usize, usize)> {
+    let q = P2::new(p.0, p.1);
+    if !q.is_finite() {
+        return Err(PyValueError::new_err(format!("{what} ({}, {}) must be finite numbers", p.0, p.1)));
+    }
+    let cell = scr
+        .cell_of(q)
+        .ok_or_else(|| PyValueError::new_err(format!("{what} ({}, {}) is outside the window", p.0, p.1)))?;
+    if let Some(ring) = scr.cartesian.material_at(q) {
+        return Err(PyValueError::new_err(format!(
+            "{what} ({}, {}) lies inside {}",
+            p.0, p.1, scr.names[ring.id as usize]
+        )));
+    }
+    Ok(cell)
+}
+
 #[pymethods]
 impl PyScreen {
     /// Project named polygons (and optionally a verge) through a window.
@@ -218,6 +237,11 @@ impl PyScreen {
                 )));
             }
         }
+        crate::budget::check_cells(
+            &format!("a screen of {:.0} x {:.0} cells and its skeleton", (width * resolution).ceil(), (height * resolution).ceil()),
+            (width * resolution).ceil() * (height * resolution).ceil(),
+            crate::budget::SKELETON_PER_CELL,
+        )?;
         let win = Window::new(
             P2::new(origin.0, origin.1),
             width,
@@ -387,12 +411,7 @@ impl PyScreen {
             }
         };
         let scr = &self.screen;
-        let cell = |p: (f64, f64), what: &str| {
-            scr.cell_of(P2::new(p.0, p.1)).ok_or_else(|| {
-                PyValueError::new_err(format!("{what} ({}, {}) is outside the window", p.0, p.1))
-            })
-        };
-        let (s, g) = (cell(start, "start")?, cell(goal, "goal")?);
+        let (s, g) = (endpoint(scr, start, "start")?, endpoint(scr, goal, "goal")?);
         let blocked = self.blocked.get_or_init(|| scr.blocked());
         let r = py.detach(|| astar::search(blocked, scr.width(), scr.height(), s, g, h, record));
         let to_arr = |c: &[(usize, usize)]| {
@@ -414,6 +433,8 @@ impl PyScreen {
         start: (f64, f64),
         goal: (f64, f64),
     ) -> PyResult<Option<(Bound<'py, PyArray2<f64>>, f64)>> {
+        endpoint(&self.screen, start, "start")?;
+        endpoint(&self.screen, goal, "goal")?;
         let scr = self.screen.clone();
         let r = py.detach(move || {
             visibility::shortest_path(
@@ -490,6 +511,15 @@ fn shape_shortest_distance(
             "resolution {resolution} must be a positive number"
         )));
     }
+    let (lo, hi) = a.iter().chain(b.iter()).fold(
+        (P2::new(f64::INFINITY, f64::INFINITY), P2::new(f64::NEG_INFINITY, f64::NEG_INFINITY)),
+        |(lo, hi), p| (P2::new(lo.x.min(p.x), lo.y.min(p.y)), P2::new(hi.x.max(p.x), hi.y.max(p.y))),
+    );
+    crate::budget::check_cells(
+        "the shortest-distance grid",
+        ((hi.x - lo.x) * resolution + 3.0) * ((hi.y - lo.y) * resolution + 3.0),
+        crate::budget::GRID_PER_CELL,
+    )?;
     let g = shortest::shortest_distance(&a, &b, resolution).map_err(err)?;
     Ok((g.a.x, g.a.y, g.b.x, g.b.y, g.distance, g.digital))
 }
@@ -519,6 +549,11 @@ fn shape_voronoi<'py>(
             "bounds {bounds:?} must have x1 > x0 and y1 > y0"
         )));
     }
+    crate::budget::check_cells(
+        "the nearest-neighbourhood grid",
+        ((x1 - x0) * resolution).ceil() * ((y1 - y0) * resolution).ceil(),
+        crate::budget::GRID_PER_CELL,
+    )?;
     let r = py
         .detach(|| voronoi::regions(&p, Window::bounds(x0, y0, x1, y1, resolution)))
         .map_err(err)?;

@@ -61,6 +61,11 @@ fn skeleton_compute(
     }
     let shape = labels.shape();
     let (h, w) = (shape[0], shape[1]);
+    crate::budget::check_cells(
+        &format!("the skeleton of a {w} x {h} image"),
+        w as f64 * h as f64,
+        crate::budget::SKELETON_PER_CELL,
+    )?;
     let grid = match labels.as_slice() {
         Ok(s) => Grid::from_labels(s, w, h),
         Err(_) => {

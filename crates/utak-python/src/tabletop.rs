@@ -188,6 +188,7 @@ impl PyTabletop {
                 "focus_levels {focus_levels} must be at most 30"
             )));
         }
+        tabletop_budget(size)?;
         let spec = world_spec(size, verge, objects, utak, heading)
             .map_err(|e| PyValueError::new_err(e.to_string()))?;
         let cfg = Config {
@@ -199,7 +200,13 @@ impl PyTabletop {
         };
         Tabletop::new(&spec, cfg)
             .map(|inner| PyTabletop { inner })
-            .map_err(err)
+            .map_err(|e| match (&e.object, e.field.as_str()) {
+                // The options are the Tabletop's arguments, not fields of the world.
+                (None, f @ ("epsilon" | "min_gap")) => {
+                    PyValueError::new_err(format!("Tabletop argument {f}: {}", e.message))
+                }
+                _ => err(e),
+            })
     }
 
     /// Slide free Utak `distance` along `direction` (radians clockwise from north or a compass
@@ -456,6 +463,19 @@ impl PyTabletop {
     }
 }
 
+/// A TABLE of `size` squares, checked against the memory budget.
+fn tabletop_budget(size: (usize, usize)) -> PyResult<()> {
+    crate::budget::check(&table_what(size), table_bytes(size))
+}
+
+fn table_what(size: (usize, usize)) -> String {
+    format!("a TABLE of {} x {} squares", size.0, size.1)
+}
+
+fn table_bytes(size: (usize, usize)) -> f64 {
+    size.0 as f64 * size.1 as f64 * crate::budget::TABLETOP_PER_SQUARE
+}
+
 /// Check a world without building it: None when valid, else (object, field, message).
 #[pyfunction]
 fn validate_world(
@@ -465,6 +485,9 @@ fn validate_world(
     utak: (f64, f64),
     heading: f64,
 ) -> Option<(Option<String>, String, String)> {
+    if let Some(m) = crate::budget::refusal(&table_what(size), table_bytes(size)) {
+        return Some((None, "size".into(), m));
+    }
     let spec = match world_spec(size, verge, objects, utak, heading) {
         Ok(spec) => spec,
         Err(e) => return Some((e.object, e.field, e.message)),

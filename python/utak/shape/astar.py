@@ -42,6 +42,13 @@ def astar(
     Returns
     -------
     AStarResult
+        ``length`` inf and ``cells`` None when the network does not join the two cells.
+
+    Raises
+    ------
+    ValueError
+        A start or goal that is not finite, outside the window or inside an obstacle (as
+        :func:`utak.shape.find_path` and :func:`utak.shape.exact_path`).
 
     References
     ----------

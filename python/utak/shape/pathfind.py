@@ -171,6 +171,12 @@ def exact_path(screen: Screen, start: tuple[float, float], goal: tuple[float, fl
     (points, length) or None
         The path (n, 2) and its length; None when there is none.
 
+    Raises
+    ------
+    ValueError
+        A start or goal that is not finite, outside the window or inside an obstacle (as
+        :func:`find_path` and :func:`utak.shape.astar`).
+
     Notes
     -----
     Shakey's visibility graph (V.1): the shortest path bends only at convex obstacle

@@ -15,9 +15,13 @@ Fields
 format
     Must be ``"utak-world/1"``.
 name, description, task
-    Strings; ``description`` and ``task`` are optional.
+    Strings of one printable line (control characters such as newlines are refused, so a
+    name can never become a command in a transcript); ``description`` and ``task`` are
+    optional.
 size
-    ``[W, H]``: the TABLE is W columns by H rows of unit squares; square ``(i, j)`` covers
+    ``[W, H]``, each from 1 to 16384, at most 2^26 squares in all and within the memory limit
+    (:mod:`utak.limits`): the
+    TABLE is W columns by H rows of unit squares; square ``(i, j)`` covers
     ``[i, i+1] x [j, j+1]``.
 verge
     The tabletop's restraining boundary, a simple polygon; every square outside it or crossed by
@@ -28,7 +32,7 @@ objects
     objects may run into the verge; nothing else may share a square.
 utak
     ``position`` ``[x, y]`` (not in or on an occupied square) and ``heading`` (radians
-    clockwise from north, default 0).
+    clockwise from north, default 0); no other fields.
 
 Every fault is refused with a :class:`WorldError` naming the object and the field.
 """
@@ -48,6 +52,8 @@ from utak import _core
 
 FORMAT = "utak-world/1"
 PREDEFINED = 9
+#: The largest side of a TABLE in squares; at most 2^26 squares in all (``docs/limits.md``).
+MAX_SIDE = 16384
 
 
 class WorldError(ValueError):
@@ -115,7 +121,7 @@ class World:
             raise WorldError(None, "(top level)", f"expected an object, got {type(d).__name__}")
         fmt = d.get("format")
         if fmt != FORMAT:
-            raise WorldError(None, "format", f"{fmt!r} is not a known format version (expected {FORMAT!r})")
+            raise WorldError(None, "format", f"{_short(fmt)} is not a known format version (expected {FORMAT!r})")
         known = {"format", "name", "size", "verge", "objects", "utak", "task", "description"}
         unknown = sorted(set(d) - known)
         if unknown:
@@ -123,10 +129,10 @@ class World:
         name = _string(d.get("name", ""), None, "name")
         size = d.get("size")
         if not (isinstance(size, (list, tuple)) and len(size) == 2 and all(_is_int(v) for v in size)):
-            raise WorldError(None, "size", f"{size!r} must be [W, H] with positive integers")
+            raise WorldError(None, "size", f"{_short(size)} must be [W, H] with positive integers")
         w, h = int(size[0]), int(size[1])
-        if w < 1 or h < 1:
-            raise WorldError(None, "size", f"{size!r} must be [W, H] with positive integers")
+        if not (1 <= w <= MAX_SIDE and 1 <= h <= MAX_SIDE):
+            raise WorldError(None, "size", f"{_short(size)} must be [W, H] with integers from 1 to {MAX_SIDE}")
         verge = _points(d.get("verge"), None, "verge")
         objects_in = d.get("objects", [])
         if not isinstance(objects_in, list):
@@ -137,13 +143,14 @@ class World:
                 raise WorldError(f"#{k}", "(object)", "must be an object with name, colour, polygon")
             oname = o.get("name")
             if not isinstance(oname, str) or not oname:
-                raise WorldError(f"#{k}", "name", f"{oname!r} must be a non-empty string")
+                raise WorldError(f"#{k}", "name", f"{_short(oname)} must be a non-empty string")
+            _string(oname, f"#{k}", "name")
             colour = o.get("colour")
             if not (isinstance(colour, str) and len(colour) == 1 and "A" <= colour <= "Z" and colour != "B"):
-                raise WorldError(oname, "colour", f"{colour!r} must be one letter A-Z other than B (the verge's)")
+                raise WorldError(oname, "colour", f"{_short(colour)} must be one letter A-Z other than B (the verge's)")
             movable = o.get("movable", False)
             if not isinstance(movable, bool):
-                raise WorldError(oname, "movable", f"{movable!r} must be true or false")
+                raise WorldError(oname, "movable", f"{_short(movable)} must be true or false")
             extra = set(o) - {"name", "colour", "movable", "polygon"}
             if extra:
                 raise WorldError(oname, sorted(extra)[0], "is not a field of an object")
@@ -153,10 +160,13 @@ class World:
         u = d.get("utak")
         if not isinstance(u, dict):
             raise WorldError(None, "utak", "must be an object with position and heading")
+        extra = sorted(set(u) - {"position", "heading"})
+        if extra:
+            raise WorldError(None, f"utak.{extra[0]}", "is not a field of utak (position, heading)")
         pos = _points([u.get("position")], None, "utak.position")[0]
         heading = u.get("heading", 0.0)
         if not _is_number(heading):
-            raise WorldError(None, "utak.heading", f"{heading!r} is not a finite number")
+            raise WorldError(None, "utak.heading", f"{_short(heading)} is not a finite number")
         task = d.get("task")
         if task is not None:
             task = _string(task, None, "task")
@@ -180,15 +190,25 @@ class World:
     def load(cls, path: str | Path) -> World:
         """Read a world file (``.json``, or ``.toml`` on Python 3.11+)."""
         p = Path(path)
-        text = p.read_text(encoding="utf-8")
-        if p.suffix.lower() == ".toml":
-            import tomllib
-
-            return cls.from_dict(tomllib.loads(text))
         try:
-            data = json.loads(text)
-        except json.JSONDecodeError as e:
-            raise WorldError(None, "(file)", f"{p}: not valid JSON: {e}") from None
+            text = p.read_text(encoding="utf-8")
+        except UnicodeDecodeError as e:
+            raise WorldError(None, "(file)", f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+        try:
+            if p.suffix.lower() == ".toml":
+                import tomllib
+
+                try:
+                    data = tomllib.loads(text)
+                except tomllib.TOMLDecodeError as e:
+                    raise WorldError(None, "(file)", f"{p}: not valid TOML: {e}") from None
+            else:
+                try:
+                    data = json.loads(text)
+                except json.JSONDecodeError as e:
+                    raise WorldError(None, "(file)", f"{p}: not valid JSON: {e}") from None
+        except RecursionError:
+            raise WorldError(None, "(file)", f"{p}: nested too deeply to be a world") from None
         return cls.from_dict(data)
 
     @classmethod
@@ -257,21 +277,40 @@ def _is_int(v: Any) -> bool:
 
 
 def _is_number(v: Any) -> bool:
-    return isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool) and math.isfinite(v)
+    if not isinstance(v, (int, float, np.integer, np.floating)) or isinstance(v, bool):
+        return False
+    try:
+        return math.isfinite(float(v))
+    except OverflowError:  # an int too large for a float
+        return False
+
+
+def _short(v: Any) -> str:
+    """``repr(v)`` cut to 60 characters, so a 401-digit number does not fill the message."""
+    try:
+        text = repr(v)
+    except ValueError:  # an int past Python's digit limit for str()
+        return f"an integer of about {int(v).bit_length() * 0.30103:.0f} digits"
+    return text if len(text) <= 60 else text[:57] + "..."
 
 
 def _string(v: Any, obj: str | None, fieldname: str) -> str:
     if not isinstance(v, str):
-        raise WorldError(obj, fieldname, f"{v!r} must be a string")
+        raise WorldError(obj, fieldname, f"{_short(v)} must be a string")
+    bad = next((c for c in v if not c.isprintable()), None)
+    if bad is not None:
+        raise WorldError(
+            obj, fieldname, f"{_short(v)} holds the control character U+{ord(bad):04X}; texts are one printable line"
+        )
     return v
 
 
 def _points(v: Any, obj: str | None, fieldname: str) -> list[tuple[float, float]]:
     if not isinstance(v, (list, tuple)) or not v:
-        raise WorldError(obj, fieldname, f"{v!r} must be a list of [x, y] points")
+        raise WorldError(obj, fieldname, f"{_short(v)} must be a list of [x, y] points")
     out = []
     for k, p in enumerate(v):
         if not (isinstance(p, (list, tuple)) and len(p) == 2 and all(_is_number(c) for c in p)):
-            raise WorldError(obj, fieldname, f"point {k} {p!r} must be [x, y] with finite numbers")
+            raise WorldError(obj, fieldname, f"point {k} {_short(p)} must be [x, y] with finite numbers")
         out.append((float(p[0]), float(p[1])))
     return out

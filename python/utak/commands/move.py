@@ -13,6 +13,7 @@ import argparse
 import math
 
 import utak
+from utak.commands import _args
 from utak.render import save_animation
 from utak.shape import NoPlan, plan_move
 
@@ -41,7 +42,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--mode", choices=("digital", "thesis1979", "exact", "focus"), default="digital", help="TABLETOP's collision mode (default digital)")
     p.add_argument("--timeout", type=float, default=None, help="seconds of search at most")
     p.add_argument("-o", "--output", default=None, help="GIF (or PNG of the last frame) to write")
-    p.add_argument("--scale", type=int, default=8, help="pixels per TABLE square (default 8)")
+    p.add_argument("--scale", type=_args.integer(2, 64), default=8, help="pixels per TABLE square, 2 to 64 (default 8)")
     p.set_defaults(run=run)
 
 

@@ -16,6 +16,7 @@ import math
 from typing import Any
 
 import utak
+from utak.commands import _args
 from utak.ppa import Controller, TabletopBody
 from utak.tasks import Judge, parse
 
@@ -27,9 +28,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--noise", default=None, metavar="AMOUNT,DEGREES", help="randomised action effects, e.g. 0.05,2")
     p.add_argument("--seed", type=int, default=0, help="seed of the noise (default 0)")
     p.add_argument("--method", choices=("segments", "labelling"), default="segments", help="how the world model accommodates (default segments)")
-    p.add_argument("--max-actions", type=int, default=500, help="actions at most (default 500)")
+    p.add_argument("--max-actions", type=_args.integer(1, 10**7), default=500, help="actions at most (default 500)")
     p.add_argument("-o", "--output", default=None, help="GIF (or PNG of the last frame) of the run")
-    p.add_argument("--scale", type=int, default=6, help="pixels per square in the pictures (default 6)")
+    p.add_argument("--scale", type=_args.integer(2, 64), default=6, help="pixels per square in the pictures, 2 to 64 (default 6)")
     p.add_argument("--quiet", action="store_true", help="print only the outcome (a progress bar instead of the cycles)")
     p.set_defaults(run=run)
 

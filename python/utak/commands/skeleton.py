@@ -44,6 +44,10 @@ def run(args: argparse.Namespace) -> int:
     if not path.is_file():
         raise ValueError(f"image: no such file {str(path)!r}")
     img = np.load(path, allow_pickle=False)
+    if not (img.dtype == np.bool_ or np.issubdtype(img.dtype, np.integer)):
+        raise ValueError(
+            f"image {str(path)!r}: expected a boolean free-space mask or integer labels, got dtype {img.dtype}"
+        )
     conn: int | str = args.connectivity if args.connectivity == "euclidean" else int(args.connectivity)
     if args.without_steps:
         bay = 4.0 if args.bay is None else args.bay

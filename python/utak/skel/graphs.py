@@ -8,6 +8,8 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from utak.errors import optional
+
 KINDS = ("ridge cell", "ridge point", "connector", "junction set")
 
 
@@ -67,8 +69,7 @@ class SkeletalGraph:
         >>> g.nodes[0]["quench"] > 0
         True
         """
-        import networkx as nx  # type: ignore[import-untyped]
-
+        nx = optional("networkx", "graph", "SkeletalGraph.to_networkx()")
         g = nx.Graph()
         pos = [tuple(p) for p in self.pos.tolist()]
         kinds = [KINDS[k] for k in self.kind.tolist()]
@@ -150,8 +151,7 @@ class PathGraph:
         junctions, and a chain may return to its junction): node attrs 'pos', 'quench',
         'kind' ('junction', 'end', 'isolated' or 'cycle'); edge attrs 'length', 'left',
         'right' (tuples of objects), 'points' (float64 (k, 2) of the chain), 'inter_object'."""
-        import networkx as nx  # type: ignore[import-untyped]
-
+        nx = optional("networkx", "graph", "PathGraph.to_networkx()")
         g = nx.MultiGraph()
         deg = self.degrees().tolist()
         gpos = self.graph.pos

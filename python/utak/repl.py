@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import math
 import re
+from pathlib import Path
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from typing import Any
@@ -167,6 +168,8 @@ def parse(line: str) -> Command:
     if not s.startswith("("):
         raise CommandError(f"commands are written in parentheses, e.g. (SLIDE 5.0 NE); got {s!r}")
     if s.count("(") != 1 or s.count(")") != 1 or not s.endswith(")"):
+        if re.fullmatch(r"(\([^()]*\)\s*){2,}", s):
+            raise CommandError(f"one command per line; {s!r} holds {s.count('(')}")
         raise CommandError(f"unbalanced or nested parentheses in {s!r}")
     words = s[1:-1].split()
     if not words:
@@ -373,7 +376,7 @@ class Session:
     ----------
     world : World, int or str
         The starting world: a predefined number or a path (written in the transcript
-        header, so the transcript replays); a World object is named there by its name only,
+        header as an absolute path, so the transcript replays); a World object is named there by its name only,
         and such a transcript replays only through :func:`transcript` with the same object.
     mode, epsilon
         Passed to :class:`utak.Tabletop`.
@@ -393,7 +396,7 @@ class Session:
     """
 
     def __init__(self, world: World | int | str = 7, mode: str = "digital", epsilon: float = 0.01) -> None:
-        self.source = str(world) if isinstance(world, (int, str)) else world.name
+        self.source = _source(world)
         self.mode, self.epsilon = mode, epsilon
         self.tabletop = Tabletop(world, mode=mode, epsilon=epsilon)
         self.errors = 0
@@ -402,9 +405,34 @@ class Session:
     def header(self) -> str:
         """Transcript header: the world and the options (read back by :func:`replay`)."""
         return (
-            f"; utak repl transcript\n; world: {self.source}\n"
+            f"; utak repl transcript\n; world: {_one_line(self.source)}\n"
             f"; mode: {self.mode}\n; epsilon: {self.epsilon!r}\n"
-            f"; {self.tabletop.world.name}" + (f" -- task: {self.tabletop.world.task}" if self.tabletop.world.task else "")
+            f"; {_one_line(self.tabletop.world.name)}"
+            + (f" -- task: {_one_line(self.tabletop.world.task)}" if self.tabletop.world.task else "")
+        )
+
+    @classmethod
+    def from_transcript(
+        cls, text: str, world: World | int | str | None = None, mode: str | None = None, epsilon: float | None = None
+    ) -> Session:
+        """A session at the start of a transcript: its header's world, mode and epsilon,
+        each unless given here (a plain script starts from world 7, digital, 0.01).
+
+        This is how :func:`replay`, ``utak repl --script`` and ``render --transcript`` read a
+        header, so all three start a recorded session alike.
+
+        Examples
+        --------
+        >>> text = transcript(3, ["(SLIDE 1 N)"], mode="exact", epsilon=0.05)
+        >>> s = Session.from_transcript(text)
+        >>> s.source, s.mode, s.epsilon
+        ('3', 'exact', 0.05)
+        """
+        o = transcript_options(text)
+        return cls(
+            o["world"] if world is None else world,
+            mode=o["mode"] if mode is None else mode,
+            epsilon=o["epsilon"] if epsilon is None else epsilon,
         )
 
     def state(self) -> str:
@@ -497,20 +525,60 @@ def script_lines(text: str) -> Iterator[str]:
 
 
 def transcript_options(text: str) -> dict[str, Any]:
-    """``world``, ``mode`` and ``epsilon`` from a transcript's header (defaults if absent).
+    """``world``, ``mode`` and ``epsilon`` from a transcript's header (defaults if absent,
+    or if the text is a plain script).
+
+    Raises
+    ------
+    CommandError
+        A header value that cannot be used, naming its line (``transcript line 3: mode ...``).
 
     Examples
     --------
     >>> transcript_options("; utak repl transcript\\n; world: 3\\n; mode: exact\\n")
     {'world': '3', 'mode': 'exact', 'epsilon': 0.01}
     """
+    from utak.tabletop import MODES
+
     opts: dict[str, Any] = {"world": "7", "mode": "digital", "epsilon": 0.01}
-    for line in text.splitlines()[:5]:
+    lines = text.splitlines()
+    if not lines or not lines[0].startswith("; utak repl transcript"):
+        return opts
+    for n, line in enumerate(lines[1:5], start=2):
         for key in ("world", "mode", "epsilon"):
-            if line.startswith(f"; {key}: "):
-                value = line[len(key) + 4 :].strip()
-                opts[key] = float(value) if key == "epsilon" else value
+            if not line.startswith(f"; {key}: "):
+                continue
+            value = line[len(key) + 4 :].strip()
+            if key == "epsilon":
+                try:
+                    opts[key] = float(value)
+                except ValueError:
+                    raise CommandError(f"transcript line {n}: epsilon {value!r} is not a number") from None
+            elif key == "mode" and value not in MODES:
+                raise CommandError(f"transcript line {n}: mode {value!r} is not one of {', '.join(MODES)}")
+            else:
+                opts[key] = value
     return opts
+
+
+def divergence(recorded: str, replayed: str) -> tuple[int, str, str] | None:
+    """Where a replay first differs from its transcript: ``(line number, recorded line,
+    replayed line)`` (1-based; a missing line reads ``""``), or None when they agree.
+
+    Examples
+    --------
+    >>> divergence("a\\nb\\nc\\n", "a\\nB\\nc\\n")
+    (2, 'b', 'B')
+    >>> divergence("a\\n", "a\\n") is None
+    True
+    """
+    old, new = recorded.splitlines(), replayed.splitlines()
+    for n in range(max(len(old), len(new))):
+        a = old[n] if n < len(old) else ""
+        b = new[n] if n < len(new) else ""
+        if a != b:
+            return n + 1, a, b
+    return None
 
 
 def run_script(session: Session, commands: Iterable[str]) -> Iterator[str]:
@@ -540,7 +608,7 @@ def transcript(world: World | int | str, commands: Iterable[str], mode: str = "d
     ----------
     world : World, int or str
         The starting world (a predefined number or a path; a path is written in the header
-        as given, so replay from the same directory).
+        made absolute, so the transcript replays from any directory).
     commands : iterable of str
         Command lines.
     mode, epsilon
@@ -571,5 +639,46 @@ def replay(text: str) -> str:
     >>> replay(text) == text
     True
     """
-    o = transcript_options(text)
-    return transcript(o["world"], script_lines(text), mode=o["mode"], epsilon=o["epsilon"])
+    return "\n".join(run_script(Session.from_transcript(text), script_lines(text))) + "\n"
+
+
+def check_replay(text: str) -> None:
+    """Replay a transcript and raise :class:`ReplayError` at the first line that differs.
+
+    Examples
+    --------
+    >>> check_replay(transcript(7, ["(SLIDE 2 N)"]))
+    >>> check_replay(transcript(7, ["(SLIDE 2 N)"]).replace("> OK (2.0", "> OK (3.0"))
+    Traceback (most recent call last):
+    ...
+    utak.repl.ReplayError: the replay diverges from the transcript at line ...: recorded '> OK (3.0 0.0)', replayed '> OK (2.0 0.0)'
+    """
+    where = divergence(text, replay(text))
+    if where is not None:
+        raise ReplayError(*where)
+
+
+class ReplayError(ValueError):
+    """A replay that differs from its transcript; ``line`` (1-based), ``recorded`` and
+    ``replayed`` say where and how."""
+
+    def __init__(self, line: int, recorded: str, replayed: str) -> None:
+        self.line, self.recorded, self.replayed = line, recorded, replayed
+        super().__init__(
+            f"the replay diverges from the transcript at line {line}: recorded {recorded!r}, replayed {replayed!r}"
+        )
+
+
+def _source(world: World | int | str) -> str:
+    """How a transcript header names the starting world: a predefined number, a world
+    file's absolute path (so the transcript replays from any directory), or a World's name."""
+    if isinstance(world, World):
+        return world.name
+    text = str(world)
+    return text if text.isdigit() else str(Path(text).resolve())
+
+
+def _one_line(text: str) -> str:
+    """Text for a one-line header comment: control characters escaped, so a name can
+    never start a line of its own (which a replay would read as a command)."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)

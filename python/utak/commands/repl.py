@@ -4,8 +4,9 @@ Interactive (line editing and history through readline) when standard input is a
 otherwise, or with ``--script``, it runs the commands of a script (or of a transcript) and
 writes the transcript to standard output or ``--transcript OUT``.
 
-Exit codes: 0 every command was well formed, 2 some were not (the session went on past them)
-or the world could not be loaded.
+Exit codes: 0 every command was well formed (and a replayed transcript came out the same), 1 a
+replayed transcript diverged (the first differing line is named), 2 some commands were not well
+formed (the session went on past them) or the world could not be loaded.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import os
 import sys
 from pathlib import Path
 
-from utak.repl import HELP, Session, run_script, script_lines, transcript_options
+from utak.repl import HELP, Session, divergence, run_script, script_lines
 from utak.tabletop import MODES
 
 
@@ -38,34 +39,54 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     where.add_argument("--world", dest="world_n", type=int, metavar="N", help="predefined world 0-8 (default 7)")
     p.add_argument("--script", metavar="FILE", help="commands to run, one a line ('-' for standard input)")
     p.add_argument("--transcript", metavar="OUT", help="write the session's transcript here")
-    p.add_argument("--mode", default="digital", choices=MODES, help="collision mode (default digital)")
-    p.add_argument("--epsilon", type=float, default=0.01, help="back-off distance of halted motions")
+    p.add_argument(
+        "--mode", choices=MODES, help="collision mode (default: a transcript's header, else digital)"
+    )
+    p.add_argument(
+        "--epsilon", type=float, help="back-off distance of halted motions (default: a transcript's header, else 0.01)"
+    )
     p.set_defaults(run=run)
 
 
-def _world(args: argparse.Namespace) -> int | str:
+def _world(args: argparse.Namespace) -> int | str | None:
     if args.world_n is not None:
         if not 0 <= args.world_n <= 8:
             raise ValueError(f"--world {args.world_n}: predefined worlds are 0 to 8")
         return args.world_n
-    return args.world if args.world is not None else 7
+    return args.world
 
 
 def run(args: argparse.Namespace) -> int:
     if args.script is None and sys.stdin.isatty():
-        return _interactive(Session(_world(args), mode=args.mode, epsilon=args.epsilon), args.transcript)
+        world = _world(args)
+        session = Session(
+            7 if world is None else world,
+            mode=args.mode or "digital",
+            epsilon=0.01 if args.epsilon is None else args.epsilon,
+        )
+        return _interactive(session, args.transcript)
     text = sys.stdin.read() if args.script in (None, "-") else Path(args.script).read_text(encoding="utf-8")
-    world: int | str = _world(args)
-    if text.startswith("; utak repl transcript") and args.world is None and args.world_n is None:
-        # Replaying a transcript: start from the world its header names.
-        world = transcript_options(text)["world"]
-    session = Session(world, mode=args.mode, epsilon=args.epsilon)
+    # A transcript's header names the world, mode and epsilon it was made with; what the
+    # command line gives explicitly wins (then the replay is a new session, not a check).
+    session = Session.from_transcript(text, world=_world(args), mode=args.mode, epsilon=args.epsilon)
     out = "\n".join(run_script(session, script_lines(text))) + "\n"
     if args.transcript:
         Path(args.transcript).write_text(out, encoding="utf-8")
     else:
         sys.stdout.write(out)
-    return 2 if session.errors else 0
+    if session.errors:
+        return 2
+    overridden = _world(args) is not None or args.mode is not None or args.epsilon is not None
+    where = divergence(text, out) if text.startswith("; utak repl transcript") and not overridden else None
+    if where is not None:
+        line, recorded, replayed = where
+        print(
+            f"utak repl: the replay diverges from {args.script or 'the transcript'} at line {line}: "
+            f"recorded {recorded!r}, replayed {replayed!r}",
+            file=sys.stderr,
+        )
+        return 1
+    return 0
 
 
 def _interactive(session: Session, transcript: str | None) -> int:

@@ -17,7 +17,9 @@ def test_help_lists_the_demo(capsys: pytest.CaptureFixture[str]) -> None:
 def test_demo_runs_the_default_world(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["demo"]) == 0
     out = capsys.readouterr().out
-    assert "(WORLD 7)" in out and "(HOLD)  ->  OK" in out
+    assert "(WORLD 7)" in out and "* (HOLD)\n> OK (HOLDING L)" in out
+    # Degrees commands answer in degrees, as the REPL prints them.
+    assert "* (TURND -90)\n> OK (-90.0)" in out
 
 
 def test_bad_world_number_exits_2(capsys: pytest.CaptureFixture[str]) -> None:

@@ -232,6 +232,52 @@ class Tabletop:
         """A 64-bit fingerprint of the whole state, equal for bit-identical states."""
         return self._t.fingerprint()
 
+    def to_world(self) -> World:
+        """The current state as a :class:`~utak.World`: every object's current polygon (the
+        Cartesian representation after all the pushes and turns, in world coordinates), Utak's
+        current position and heading, and this world's name, size, verge, task and
+        description. ``Tabletop(t.to_world())`` has the same digital TABLE as ``t``.
+
+        What is lost: the grasp (the new tabletop holds nothing, so ``t.holding`` is not
+        carried over; grasp again with :meth:`hold`), the options (mode, epsilon, min_gap,
+        strict_grasp, focus_levels, noise and seed: pass them to :class:`Tabletop` again), and
+        the objects' rotations from the original world file (each current polygon becomes
+        the new base, so ``theta`` and ``base`` start afresh and :meth:`fingerprint`, which
+        counts them, differs). Vertex coordinates are the simulator's floating-point values.
+
+        Raises
+        ------
+        WorldError
+            Where the state is not a world a file may hold: in the thesis's overlay case
+            (Utak's square inside the object he holds or has just let go, III.1.2.1) Utak
+            stands on an occupied square, which a world refuses.
+
+        Examples
+        --------
+        >>> t = Tabletop(7)
+        >>> _ = t.hold(); _ = t.pushto(3.0, "E"); _ = t.turnd(-20); _ = t.letgo()
+        >>> Tabletop(t.to_world()).render_ascii() == t.render_ascii()
+        True
+        """
+        d = self.world.to_dict()
+        current = {name: view.polygon.tolist() for name, view in self.objects.items()}
+        for o in d["objects"]:
+            o["polygon"] = current[o["name"]]
+        x, y = self.position
+        d["utak"] = {"position": [x, y], "heading": self.heading}
+        return World.from_dict(d)
+
+    def _repr_png_(self) -> bytes:
+        """PNG bytes of :func:`utak.render.render` of this state (Jupyter shows a Tabletop
+        as its picture, with the key)."""
+        import io
+
+        from utak.render import render
+
+        buf = io.BytesIO()
+        render(self, scale=8).save(buf, format="PNG")
+        return buf.getvalue()
+
     def check_invariants(self) -> None:
         """Raise ValueError if digital representations overlap (overlay aside)."""
         self._t.check_invariants()

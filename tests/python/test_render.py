@@ -11,7 +11,22 @@ from PIL import Image
 
 import utak
 from utak.cli import main
-from utak.render import EMPTY_RGB, VERGE_RGB, letter_rgb, render, render_transcript, save_animation
+from utak.render import (
+    EMPTY_RGB,
+    GRAY_RAMP,
+    RING_RGB,
+    SPLIT,
+    UTAK_RGB,
+    VERGE_RGB,
+    letter_rgb,
+    line_height,
+    render,
+    render_transcript,
+    save_animation,
+    text_size_for,
+    tint,
+    wrap,
+)
 from utak.repl import transcript
 
 
@@ -54,7 +69,38 @@ def test_retina_panel_shows_the_graylevels() -> None:
     seen = px[rows, cols]
     want = (255 - g.astype(int) * 255 // 7).astype(np.uint8)
     assert (seen[..., 0] == want).all() and (seen[..., 1] == want).all()
-    assert im.size == (x0 + 32 * rscale, max(h * scale, 32 * rscale) + 16)
+    assert im.width == x0 + 32 * rscale
+    assert im.info[SPLIT] == max(h * scale, 32 * rscale)  # the picture; titles, key, caption below
+    assert im.height > im.info[SPLIT] + 3 * line_height(text_size_for(im.width))
+
+
+def test_the_key_strip_is_added_under_an_unchanged_picture() -> None:
+    t = utak.Tabletop(7)
+    t.slide(4.0, "NE")
+    plain, keyed = render(t, scale=6, legend=False), render(t, scale=6)
+    top = plain.info[SPLIT]
+    assert keyed.width == plain.width and keyed.height > plain.height + 3 * line_height(text_size_for(plain.width))
+    a, b = np.asarray(keyed), np.asarray(plain)
+    assert np.array_equal(a[:top], b[:top])
+    key = {tuple(int(v) for v in c) for c in np.unique(a[top:].reshape(-1, 3), axis=0)}
+    # Swatches in exactly the colours the picture is drawn in: the verge, the L's tint, Utak,
+    # the three field rings, the eight graylevels.
+    want = {VERGE_RGB, tint(letter_rgb("A")), UTAK_RGB, *RING_RGB.values(), *GRAY_RAMP}
+    assert want <= key
+    drawn = {tuple(int(v) for v in c) for c in np.unique(a[:top].reshape(-1, 3), axis=0)}
+    assert {VERGE_RGB, tint(letter_rgb("A")), UTAK_RGB, *RING_RGB.values()} <= drawn
+
+
+def test_a_long_caption_is_wrapped_not_cut() -> None:
+    t = utak.Tabletop(7)
+    text = "(PUSHTO 2.0 N) > HIT! (1.23456 0.0) " + "more words of the answer " * 12
+    one, many = render(t, scale=3, caption="(HOLD) > OK"), render(t, scale=3, caption=text)
+    assert one.width == many.width
+    lines = wrap(text, one.width, text_size_for(one.width) + 2)
+    assert len(lines) >= 3
+    assert many.height - one.height >= (len(lines) - 2) * line_height(text_size_for(one.width) + 2)
+    ink = np.argwhere((np.asarray(many)[many.info[SPLIT]:] < 100).all(axis=2))
+    assert ink[:, 1].max() < many.width - 2
 
 
 def test_pictures_are_deterministic() -> None:
@@ -88,6 +134,7 @@ def test_cli_render(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["render", "7", "-o", str(png), "--scale", "4"]) == 0
     with Image.open(png) as im:
         assert im.size == render(utak.Tabletop(7), scale=4).size
+        assert im.height > render(utak.Tabletop(7), scale=4, legend=False).height  # with its key
     script = tmp_path / "t.txt"
     script.write_text(transcript(7, ["(HOLD)", "(TURND 30)"]), encoding="utf-8")
     gif = tmp_path / "s.gif"

@@ -58,6 +58,11 @@ def run(args: argparse.Namespace) -> int:
     path: list[tuple[float, float]] = []
     body = TabletopBody(t, trace=path)
     frames: list[Any] = []
+    if args.output:
+        from utak.render import check_picture
+
+        w, h = t.size
+        check_picture(f"an animation of up to {args.max_actions} frames", 2 * w * args.scale, h * args.scale, args.max_actions)
 
     def on_cycle(cycle: Any, model: Any) -> None:
         if not args.quiet:
@@ -89,7 +94,7 @@ def _frame(t: Any, model: Any, controller: Controller, cycle: Any, scale: int) -
     from utak.render import render
 
     w, h = t.size
-    truth = render(t, scale=scale, fields=False).crop((0, 0, w * scale, h * scale))
+    truth = render(t, scale=scale, fields=False, legend=False).crop((0, 0, w * scale, h * scale))
     plan = controller.last_plan
     belief = belief_image(Projection.of(model), scale=scale, plan=plan)
     return side_by_side(truth, belief, f"cycle {cycle.number}: {cycle.plan}")

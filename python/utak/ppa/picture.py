@@ -52,12 +52,50 @@ def belief_image(p: Projection, scale: int = 8, plan: Any = None) -> Image.Image
     return im
 
 
-def side_by_side(truth: Image.Image, belief: Image.Image, caption: str) -> Image.Image:
-    """Two pictures on one canvas with a caption line under them."""
+def belief_keys() -> list[tuple[str, list[Any]]]:
+    """The key of a run picture: the truth panel's colours, then the belief's."""
+    from utak.render import EMPTY_RGB, RULE_RGB, UTAK_RGB, VERGE_RGB, Key, letter_rgb, shade, tint
+
+    # Drawn as belief_image draws a square believed occupied with confidence 0.5.
+    unsure = (UNKNOWN * 0.5 + OCCUPIED * 0.5).astype(np.uint8)
+    truth = [
+        Key("free", EMPTY_RGB, "fill", RULE_RGB),
+        Key("verge", VERGE_RGB),
+        Key("an object (each its colour)", tint(letter_rgb("A")), "fill", shade(letter_rgb("A"))),
+        Key("Utak", UTAK_RGB, "utak"),
+    ]
+    belief = [
+        Key("occupied", _rgb(OCCUPIED)),
+        Key("free", _rgb(FREE), "fill", RULE_RGB),
+        Key("unknown (no confidence)", _rgb(UNKNOWN)),
+        Key("occupied, half sure", _rgb(unsure)),
+        Key("Utak", ROUTE, "dot"),
+        Key("planned route", ROUTE, "line"),
+        Key("goal region", REGION, "outline"),
+    ]
+    return [("truth", truth), ("belief", belief)]
+
+
+def _rgb(a: np.ndarray) -> tuple[int, int, int]:
+    r, g, b = (int(v) for v in a)
+    return (r, g, b)
+
+
+def side_by_side(truth: Image.Image, belief: Image.Image, caption: str, legend: bool = True) -> Image.Image:
+    """Two pictures on one canvas, truth on the left and belief on the right, with a title
+    under each, the key (:func:`belief_keys`; ``legend``) and ``caption`` wrapped under them.
+
+    >>> t, b = Image.new("RGB", (60, 40), "white"), Image.new("RGB", (50, 50), "white")
+    >>> side_by_side(t, b, "cycle 1: " + "word " * 40, legend=False).width
+    122
+    """
+    from utak.render import figure
+
     w = truth.width + belief.width + 12
-    h = max(truth.height, belief.height) + 18
-    out = Image.new("RGB", (w, h), (255, 255, 255))
-    out.paste(truth, (0, 0))
-    out.paste(belief, (truth.width + 12, 0))
-    ImageDraw.Draw(out).text((2, h - 15), caption[: w // 6], fill=(20, 20, 20))
-    return out
+    pic = Image.new("RGB", (w, max(truth.height, belief.height)), (255, 255, 255))
+    pic.paste(truth, (0, 0))
+    pic.paste(belief, (truth.width + 12, 0))
+    if not legend:
+        return figure(pic, caption=caption)
+    titles = [(0, truth.width, "truth: the table"), (truth.width + 12, w, "belief: Utak's world model")]
+    return figure(pic, belief_keys(), caption, titles)

@@ -24,6 +24,10 @@ if TYPE_CHECKING:
     from utak.tabletop import Tabletop
 
 
+GOAL_RGB = (0, 150, 60)
+TRAIL_RGB = (150, 150, 150)
+
+
 class NoPlan(PlanError):
     """No plan moves the object to the goal at the planner's resolution (or none was found
     within the budget); the message names the narrowest passage and what the object needs."""
@@ -59,7 +63,9 @@ class MovePlan:
     def frames(self, t: Tabletop, goal: Any = None, scale: int = 8) -> list[Any]:
         """Pictures of the plan carried out on a copy of ``t``: the start, then one frame per
         action, each with the object's trail so far (its outline after every earlier action),
-        the grasp points (green rings) and, if given, the goal region (green outline).
+        the grasp points (green rings) and, if given, the goal region (green outline); each
+        frame has :func:`utak.render.render`'s key with these marks added, and the action
+        with its response as the caption.
 
         Examples
         --------
@@ -71,8 +77,9 @@ class MovePlan:
         """
         from PIL import ImageDraw
 
-        from utak.render import letter_rgb, render
+        from utak.render import Key, check_picture, render
 
+        check_picture(f"{len(self) + 1} frames of the plan", 2 * t.size[0] * scale, t.size[1] * scale, len(self) + 1)
         run = t.copy()
         moved = [n for n, o in run.objects.items() if o.movable]
         h = run.size[1]
@@ -83,17 +90,20 @@ class MovePlan:
         def px(x: float, y: float) -> tuple[float, float]:
             return (x * scale, (h - y) * scale)
 
+        marks = [Key("goal region", GOAL_RGB, "outline")] if region else []
+        marks += [Key("the object's earlier places", TRAIL_RGB, "outline"), Key("grasp point", GOAL_RGB, "ring")]
+
         def frame(caption: str) -> Any:
-            im = render(run, scale, fields=False, caption=caption)
+            im = render(run, scale, fields=False, caption=caption, key=marks)
             d = ImageDraw.Draw(im)
             if region:
-                d.polygon([px(x, y) for x, y in region], outline=(0, 150, 60), width=2)
+                d.polygon([px(x, y) for x, y in region], outline=GOAL_RGB, width=2)
             for poly in trail:
-                d.polygon([px(x, y) for x, y in poly], outline=(150, 150, 150))
+                d.polygon([px(x, y) for x, y in poly], outline=TRAIL_RGB)
             for x, y in holds:
                 cx, cy = px(x, y)
                 r = max(3.0, scale * 0.6)
-                d.ellipse((cx - r, cy - r, cx + r, cy + r), outline=(0, 150, 60), width=2)
+                d.ellipse((cx - r, cy - r, cx + r, cy + r), outline=GOAL_RGB, width=2)
             return im
 
         out = [frame("start")]

@@ -1,7 +1,7 @@
 """Side-by-side comparison with scikit-image's ``medial_axis`` and ``skeletonize``: the
 numbers and pictures of ``docs/skeleton.md`` (run ``utak skeleton compare``).
 
-scikit-image and scipy are needed here (they are test extras, not dependencies)."""
+scikit-image, scipy and networkx are needed here: ``pip install 'utak[compare]'``."""
 
 from __future__ import annotations
 
@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from utak.errors import optional
 from utak.skel.api import skeleton
 
 
@@ -121,13 +122,50 @@ def compare(img: npt.NDArray[np.int32], bay: float = 4.0) -> dict[str, Any]:
     return res
 
 
-def picture(img: npt.NDArray[np.int32], res: dict[str, Any], path: Path, scale: int = 3) -> None:
-    """Four panels: utak, utak pruned, medial_axis, skeletonize; obstacles dark."""
+OBSTACLE_RGB = (70, 70, 80)
+FREE_RGB = (235, 235, 228)
+SKELETON_RGB = (200, 30, 30)
+VERTEX_RGB = (20, 90, 200)
+
+
+def figure(img: npt.NDArray[np.int32], res: dict[str, Any], scale: int = 3, legend: bool = True) -> Any:
+    """Four panels side by side: utak, utak pruned, medial_axis, skeletonize (obstacles dark,
+    skeleton red, the pathgraph's vertices blue), each titled, with the key under them."""
     from PIL import Image
 
+    from utak.render import Key, figure as compose
+
+    pic = Image.fromarray(_panels(img, res, scale))
+    if not legend:
+        return pic
+    pruned = next((k for k in res if k.startswith("utak pruned")), "utak pruned")
+    pw, gap = 2 * img.shape[1] * scale, 6
+    names = ["utak: SKEL-3 skeletal graph", f"{pruned}", "scikit-image medial_axis", "scikit-image skeletonize"]
+    titles = [(k * (pw + gap), k * (pw + gap) + pw, n) for k, n in enumerate(names)]
+    keys = [
+        (
+            "",
+            [
+                Key("free", FREE_RGB, "fill", (200, 200, 200)),
+                Key("obstacle", OBSTACLE_RGB),
+                Key("skeleton (graph points or pixels)", SKELETON_RGB),
+                Key("pathgraph vertex: junction or end (utak only)", VERTEX_RGB),
+            ],
+        )
+    ]
+    # The four panels are shown scaled down to a page's width: text in proportion to a panel.
+    return compose(pic, keys, titles=titles, size=max(14, pw // 22))
+
+
+def picture(img: npt.NDArray[np.int32], res: dict[str, Any], path: Path, scale: int = 3) -> None:
+    """Write :func:`figure` to ``path`` (PNG)."""
+    figure(img, res, scale).save(path)
+
+
+def _panels(img: npt.NDArray[np.int32], res: dict[str, Any], scale: int) -> npt.NDArray[np.uint8]:
     ours, pruned, ma, sz = res["_pictures"]
     h, w = img.shape
-    base = np.where(img[..., None] > 0, np.array([70, 70, 80]), np.array([235, 235, 228]))
+    base = np.where(img[..., None] > 0, np.array(OBSTACLE_RGB), np.array(FREE_RGB))
     panels = []
     for kind, sk in (("graph", ours), ("graph", pruned), ("pixels", ma), ("pixels", sz)):
         big = np.repeat(np.repeat(base, 2 * scale, 0), 2 * scale, 1).astype(np.uint8)
@@ -135,22 +173,24 @@ def picture(img: npt.NDArray[np.int32], res: dict[str, Any], path: Path, scale: 
             xy = np.rint(sk.graph.pos * 2 * scale + scale).astype(int)
             for dy in range(-1, 2):
                 for dx in range(-1, 2):
-                    big[np.clip(xy[:, 1] + dy, 0, 2 * h * scale - 1), np.clip(xy[:, 0] + dx, 0, 2 * w * scale - 1)] = (200, 30, 30)
+                    big[np.clip(xy[:, 1] + dy, 0, 2 * h * scale - 1), np.clip(xy[:, 0] + dx, 0, 2 * w * scale - 1)] = SKELETON_RGB
             v = sk.graph.pos[sk.pathgraph.vertices]
             vxy = np.rint(v * 2 * scale + scale).astype(int)
             for dy in range(-3, 4):
                 for dx in range(-3, 4):
-                    big[np.clip(vxy[:, 1] + dy, 0, 2 * h * scale - 1), np.clip(vxy[:, 0] + dx, 0, 2 * w * scale - 1)] = (20, 90, 200)
+                    big[np.clip(vxy[:, 1] + dy, 0, 2 * h * scale - 1), np.clip(vxy[:, 0] + dx, 0, 2 * w * scale - 1)] = VERTEX_RGB
         else:
             mask = np.repeat(np.repeat(sk, 2 * scale, 0), 2 * scale, 1)
-            big[mask] = (200, 30, 30)
+            big[mask] = SKELETON_RGB
         panels.append(big)
         panels.append(np.full((big.shape[0], 6, 3), 255, np.uint8))
-    Image.fromarray(np.concatenate(panels[:-1], 1)).save(path)
+    return np.ascontiguousarray(np.concatenate(panels[:-1], 1))
 
 
 def run(out_dir: Path, n: int = 96, bay: float = 4.0) -> list[str]:
     """Write one PNG per catalogue image into ``out_dir`` and return report lines."""
+    for module in ("skimage", "scipy", "networkx"):
+        optional(module, "compare", "the skeleton comparison")
     out_dir.mkdir(parents=True, exist_ok=True)
     lines = []
     for k, (name, img) in enumerate(catalogue(n).items()):

@@ -160,9 +160,9 @@ class World:
         u = d.get("utak")
         if not isinstance(u, dict):
             raise WorldError(None, "utak", "must be an object with position and heading")
-        extra = sorted(set(u) - {"position", "heading"})
-        if extra:
-            raise WorldError(None, f"utak.{extra[0]}", "is not a field of utak (position, heading)")
+        unknown_u = sorted(set(u) - {"position", "heading"})
+        if unknown_u:
+            raise WorldError(None, f"utak.{unknown_u[0]}", "is not a field of utak (position, heading)")
         pos = _points([u.get("position")], None, "utak.position")[0]
         heading = u.get("heading", 0.0)
         if not _is_number(heading):

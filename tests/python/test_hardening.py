@@ -247,3 +247,15 @@ def test_demo_acts_on_every_world(n: int, capsys: pytest.CaptureFixture[str]) ->
     assert main(["demo", "--world", str(n)]) == 0
     answers = [line for line in capsys.readouterr().out.splitlines() if line.startswith("> ")]
     assert len(answers) >= 3 and not any(a.startswith("> NIL") for a in answers), answers
+
+
+def test_pictures_are_refused_before_drawing() -> None:
+    from utak.render import render
+
+    old = utak.limits.set_max_memory("64M")
+    try:
+        t = utak.Tabletop(World.from_dict(big_world(2048, 2048)))
+        with pytest.raises(utak.MemoryLimitError, match="picture of the TABLE and the retina of 49152 x 24576 pixels"):
+            render(t, scale=12)
+    finally:
+        utak.limits.set_max_memory(old)

@@ -26,6 +26,9 @@ pub(crate) const TABLETOP_PER_SQUARE: f64 = 8.0;
 /// Bytes per cell of a screen or image and its skeleton, skeletal graph and pathgraph: the
 /// peak measured on random-noise images (about 205 B/cell at 2048²), rounded up.
 pub(crate) const SKELETON_PER_CELL: f64 = 256.0;
+/// Bytes per expanded state of the object mover's search (the state, its parent and its
+/// successors' keys), rounded up.
+pub(crate) const SEARCH_PER_STATE: f64 = 512.0;
 /// Bytes per cell of the controller's grid passes (rooms, regions, line of sight).
 pub(crate) const GRID_PER_CELL: f64 = 32.0;
 

@@ -59,6 +59,12 @@ fn plan_move_core(
     if let Some(m) = max_expansions {
         opts.max_expansions = m;
     }
+    // The search keeps every state it reaches: a few hundred bytes each, rounded up.
+    crate::budget::check_cells(
+        &format!("an object-moving search of up to {} expansions", opts.max_expansions),
+        opts.max_expansions as f64,
+        crate::budget::SEARCH_PER_STATE,
+    )?;
     crate::budget::check_cells(
         "the object mover's lattices over the TABLE",
         core.inner.width() as f64 * core.inner.height() as f64,

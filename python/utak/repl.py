@@ -401,6 +401,8 @@ class Session:
         self.tabletop = Tabletop(world, mode=mode, epsilon=epsilon)
         self.errors = 0
         self.done = False
+        #: An :class:`utak.episode.EpisodeWriter` recording every action (``--episode``).
+        self.episode: Any = None
 
     def header(self) -> str:
         """Transcript header: the world and the options (read back by :func:`replay`)."""
@@ -472,6 +474,8 @@ class Session:
             return self.look_table()
         if cmd.verb == "WORLD":
             self.tabletop = Tabletop(World.predefined(cmd.args[0]), mode=self.mode, epsilon=self.epsilon)
+            if self.episode is not None:
+                self.episode.world(self.tabletop)
             w = self.tabletop.world
             task = f"\n; task (read by the user, not Utak!): {w.task}" if w.task else ""
             return f"; world {cmd.args[0]}: {w.name}{task}\n" + self.state_with("> OK")
@@ -479,21 +483,16 @@ class Session:
         return self.state_with(format_response(cmd, r))
 
     def act(self, cmd: Command) -> _core.ActionResult:
-        """Apply an action command to the tabletop and return the action's result."""
-        t = self.tabletop
-        if cmd.verb == "SLIDE":
-            return t.slide(*cmd.args)
-        if cmd.verb == "PUSHTO":
-            return t.pushto(*cmd.args)
-        if cmd.verb == "HOLD":
-            return t.hold(cmd.args[0])
-        if cmd.verb == "LETGO":
-            return t.letgo()
-        if cmd.verb == "TURN":
-            return t.turn(cmd.args[0])
-        if cmd.verb == "TURND":
-            return t.turnd(cmd.args[0])
-        raise CommandError(f"{cmd.verb} is not an action")
+        """Apply an action command to the tabletop and return the action's result (recorded
+        in :attr:`episode` when there is one)."""
+        if cmd.verb not in ACTIONS:
+            raise CommandError(f"{cmd.verb} is not an action")
+        verb = cmd.verb.lower()
+        args = cmd.args if cmd.verb != "LETGO" else ()
+        r = getattr(self.tabletop, verb)(*args)
+        if self.episode is not None:
+            self.episode.act((verb, *args), r)
+        return r
 
     def state_with(self, response: str) -> str:
         return "\n".join((self.look_table(), response, self.look_senses()))

@@ -15,6 +15,7 @@ import argparse
 import os
 import sys
 from pathlib import Path
+from typing import Any
 
 from utak.repl import HELP, Session, divergence, run_script, script_lines
 from utak.tabletop import MODES
@@ -39,6 +40,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     where.add_argument("--world", dest="world_n", type=int, metavar="N", help="predefined world 0-8 (default 7)")
     p.add_argument("--script", metavar="FILE", help="commands to run, one a line ('-' for standard input)")
     p.add_argument("--transcript", metavar="OUT", help="write the session's transcript here")
+    p.add_argument("--episode", metavar="OUT", help="also record the session as a utak-episode/1 file (utak replay)")
     p.add_argument(
         "--mode", choices=MODES, help="collision mode (default: a transcript's header, else digital)"
     )
@@ -64,12 +66,20 @@ def run(args: argparse.Namespace) -> int:
             mode=args.mode or "digital",
             epsilon=0.01 if args.epsilon is None else args.epsilon,
         )
-        return _interactive(session, args.transcript)
+        episode = _episode(session, args.episode)
+        try:
+            return _interactive(session, args.transcript)
+        finally:
+            if episode is not None:
+                episode.close()
     text = sys.stdin.read() if args.script in (None, "-") else Path(args.script).read_text(encoding="utf-8")
     # A transcript's header names the world, mode and epsilon it was made with; what the
     # command line gives explicitly wins (then the replay is a new session, not a check).
     session = Session.from_transcript(text, world=_world(args), mode=args.mode, epsilon=args.epsilon)
+    episode = _episode(session, args.episode)
     out = "\n".join(run_script(session, script_lines(text))) + "\n"
+    if episode is not None:
+        episode.close()
     if args.transcript:
         Path(args.transcript).write_text(out, encoding="utf-8")
     else:
@@ -87,6 +97,15 @@ def run(args: argparse.Namespace) -> int:
         )
         return 1
     return 0
+
+
+def _episode(session: Session, path: str | None) -> Any:
+    if path is None:
+        return None
+    from utak.episode import EpisodeWriter
+
+    session.episode = EpisodeWriter(path, session.tabletop, kind="repl")
+    return session.episode
 
 
 def _interactive(session: Session, transcript: str | None) -> int:

@@ -30,6 +30,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--method", choices=("segments", "labelling"), default="segments", help="how the world model accommodates (default segments)")
     p.add_argument("--max-actions", type=_args.integer(1, 10**7), default=500, help="actions at most (default 500)")
     p.add_argument("-o", "--output", default=None, help="GIF (or PNG of the last frame) of the run")
+    p.add_argument("--episode", default=None, metavar="FILE", help="record the run as a utak-episode/1 file (see utak replay)")
     p.add_argument("--scale", type=_args.integer(2, 64), default=6, help="pixels per square in the pictures, 2 to 64 (default 6)")
     p.add_argument("--quiet", action="store_true", help="print only the outcome (a progress bar instead of the cycles)")
     p.set_defaults(run=run)
@@ -56,7 +57,13 @@ def run(args: argparse.Namespace) -> int:
     t = utak.Tabletop(world, noise=noise, seed=args.seed)
     judge = Judge(task, t)  # an object the world cannot have fails here, before any action
     path: list[tuple[float, float]] = []
-    body = TabletopBody(t, trace=path)
+    episode = None
+    if args.episode:
+        from utak.episode import EpisodeWriter
+
+        meta = {"controller": "utak.ppa.Controller", "method": args.method, "max_actions": args.max_actions}
+        episode = EpisodeWriter(args.episode, t, kind="run", task=task.text, meta=meta)
+    body = TabletopBody(t, trace=path, episode=episode)
     frames: list[Any] = []
     if args.output:
         from utak.render import check_picture
@@ -67,6 +74,8 @@ def run(args: argparse.Namespace) -> int:
     def on_cycle(cycle: Any, model: Any) -> None:
         if not args.quiet:
             print(cycle.text())
+        if episode is not None and cycle.action:
+            episode.note(plan=cycle.plan, model="\n".join(cycle.changes) or None, cycle=cycle.number)
         if args.output:
             frames.append(_frame(t, model, controller, cycle, args.scale))
 
@@ -77,6 +86,9 @@ def run(args: argparse.Namespace) -> int:
     print(f"{'DONE' if out.done else 'STOPPED'}: {out.why}")
     print(f"{out.actions} actions, {out.hits} HIT!, {out.nils} NIL, {out.plans} plans, {out.replans} re-plans")
     print(f"JUDGE (the true table): {'achieved' if verdict.ok else 'not achieved'}: {verdict.why}")
+    if episode is not None:
+        episode.end(success=verdict.ok, why=verdict.why)
+        print(f"recorded {args.episode}")
     if args.output and frames:
         from utak.render import save_animation
 

@@ -78,44 +78,51 @@ class TabletopBody:
         A list the caller keeps: Utak's true position is appended to it at the start and
         after every slide and push, for a judge (:class:`utak.tasks.Judge`) to read after the
         run. The controller is never given it.
+    episode
+        An :class:`utak.episode.EpisodeWriter` on the same tabletop: every action and its
+        answer is recorded (``utak run --episode``). The controller never sees it either.
     """
 
-    __slots__ = ("_sim", "_trace")
+    __slots__ = ("_episode", "_sim", "_trace")
 
-    def __init__(self, tabletop: Any, trace: list[tuple[float, float]] | None = None) -> None:
+    def __init__(self, tabletop: Any, trace: list[tuple[float, float]] | None = None, episode: Any = None) -> None:
         self._sim = tabletop
         self._trace = trace
+        self._episode = episode
         if trace is not None:
             trace.append(tabletop.position)
 
-    def _moved(self, r: Any) -> Any:
-        if self._trace is not None:
+    def _do(self, verb: str, *args: Any) -> Any:
+        r = getattr(self._sim, verb)(*args)
+        if self._trace is not None and verb in ("slide", "pushto"):
             self._trace.append(self._sim.position)
+        if self._episode is not None:
+            self._episode.act((verb, *args), r)
         return r
 
     def slide(self, distance: float, direction: Any) -> Any:
         """Slide free Utak (see :meth:`utak.Tabletop.slide`)."""
-        return self._moved(self._sim.slide(distance, direction))
+        return self._do("slide", distance, direction)
 
     def hold(self, direction: Any = None) -> Any:
         """Grasp an adjacent movable object."""
-        return self._sim.hold(direction)
+        return self._do("hold", direction)
 
     def letgo(self) -> Any:
         """Release the held object."""
-        return self._sim.letgo()
+        return self._do("letgo")
 
     def pushto(self, distance: float, direction: Any) -> Any:
         """Translate Utak with what he holds."""
-        return self._moved(self._sim.pushto(distance, direction))
+        return self._do("pushto", distance, direction)
 
     def turn(self, radians: float) -> Any:
         """Rotate Utak with what he holds (radians, clockwise)."""
-        return self._sim.turn(radians)
+        return self._do("turn", radians)
 
     def turnd(self, degrees: float) -> Any:
         """Rotate Utak with what he holds (degrees, clockwise)."""
-        return self._sim.turnd(degrees)
+        return self._do("turnd", degrees)
 
     def retina(self) -> Impression:
         """The retinal impression: ``levels`` and ``fields``."""

@@ -11,6 +11,11 @@ from utak.skel import Skeleton, skeleton
 from utak.tabletop import Tabletop
 from utak.world import World, WorldError, WorldObject
 
+# Gymnasium ids (utak/Tabletop-v0, ...), registered without importing gymnasium: docs/env.md.
+from utak.env import register_when_imported as _register_gym
+
+_register_gym()
+
 __all__ = [
     "ActionResult",
     "MemoryLimitError",

@@ -222,3 +222,36 @@ def test_shortest_distance_equals_shapely_on_random_shapes(seed: int, resolution
         return
     gap = utak.shape.shortest_distance(polys[0], polys[1], resolution=resolution)
     assert abs(gap.distance - shapely.Polygon(polys[0]).distance(shapely.Polygon(polys[1]))) < 1e-9
+
+
+@pytest.mark.parametrize("n", [1, 2, 4, 5, 7])
+def test_exact_paths_never_run_along_a_crack_between_flush_materials(n: int) -> None:
+    # A wall flush with the verge (worlds 1, 4, 5, 7; bar-east in 2) touches it along an edge:
+    # each alone is only touched by a segment along that edge, but their union is solid.
+    from shapely.ops import unary_union
+
+    from utak.shape import exact_path
+
+    world = utak.World.predefined(n)
+    scr = Screen.from_world(world, resolution=2)
+    w, h = world.size
+    outside = shapely.box(-1, -1, w + 1, h + 1).difference(shapely.Polygon(world.verge))
+    solid = unary_union([outside] + [shapely.Polygon(o.polygon) for o in world.objects]).buffer(-1e-6)
+    rng = np.random.default_rng(n)
+    checked = 0
+    while checked < 25:
+        a, b = (tuple(rng.uniform(1, (w - 1, h - 1))) for _ in range(2))
+        if solid.buffer(1e-6).contains(shapely.Point(a)) or solid.buffer(1e-6).contains(shapely.Point(b)):
+            continue
+        try:
+            found = exact_path(scr, a, b)
+        except ValueError:  # on a boundary: refused as inside
+            continue
+        checked += 1
+        if found is None:
+            continue
+        line = shapely.LineString(found[0])
+        assert line.intersection(solid).length < 1e-6, (a, b, found[1])
+    # The issue's case: over the top of world 1's north wall is no way through.
+    if n == 1:
+        assert exact_path(scr, (23, 31), (26, 31))[1] > 20  # type: ignore[index]

@@ -111,9 +111,15 @@ impl Obstacles {
     }
     /// Whether the closed segment `ab` avoids the interior of every material (touching is
     /// allowed).
+    ///
+    /// A segment that runs along a crack of no width — an edge where two materials (or an
+    /// object and the verge) are flush — is not free: each material alone is only touched,
+    /// but material lies on both sides of it.
     pub fn segment_free(&self, a: P2, b: P2) -> bool {
         let sb = Aabb::of(&[a, b]);
         let mut ts: Vec<f64> = Vec::new();
+        // Where the segment lies on some material's boundary (pieces between touch points).
+        let mut touched: Vec<f64> = Vec::new();
         for r in &self.rings {
             if !r.outside && !r.bbox.meets(sb) {
                 continue;
@@ -157,8 +163,30 @@ impl Obstacles {
             if ts.len() == 2 && r.in_material(a) {
                 return false;
             }
+            if ts.len() > 2 {
+                touched.extend_from_slice(&ts);
+            }
         }
-        true
+        touched.is_empty() || !self.runs_in_a_crack(a, b, &mut touched)
+    }
+
+    /// Whether some piece of `ab` between the parameters `ts` has material on both sides.
+    fn runs_in_a_crack(&self, a: P2, b: P2, ts: &mut [f64]) -> bool {
+        let ab = b - a;
+        let len = ab.norm();
+        if len == 0.0 {
+            return false;
+        }
+        // Far enough to leave the boundary, near enough to stay inside the thinnest material.
+        let side = P2::new(-ab.y, ab.x) * (1e-7 / len);
+        ts.sort_by(f64::total_cmp);
+        ts.windows(2).any(|w| {
+            if w[1] - w[0] <= 1e-12 {
+                return false;
+            }
+            let m = a + ab * (0.5 * (w[0] + w[1]));
+            self.material_at(m + side).is_some() && self.material_at(m - side).is_some()
+        })
     }
     /// Every vertex of every ring with its ring index.
     pub fn vertices(&self) -> impl Iterator<Item = (usize, P2)> + '_ {

@@ -22,12 +22,13 @@ import numpy as np
 from tqdm import tqdm
 
 import utak
+from utak.evaluate.runner import play
 from utak.ppa import Controller, TabletopBody
 from utak.ppa.projection import Projection
 from utak.ppa.splan import SPlan
 from utak.ppa.tree import Node
 from utak.task_scenes import task_scene
-from utak.tasks import FAMILIES, Judge, occupied, parse
+from utak.tasks import FAMILIES, occupied, parse
 
 NOISE = (0.05, math.radians(2))
 
@@ -63,39 +64,17 @@ def omniscient(world: Any, text: str) -> int | None:
     return total
 
 
-def iou(model: Any, t0: Any, t: Any) -> float:
-    grid, (i0, j0) = model.occupancy()
-    seen = model.seen()
-    si, sj = t0.utak_square
-    occ = occupied(t)
-    h, w = occ.shape
-    jj, ii = np.nonzero(seen)
-    ti, tj = ii + i0 + si, jj + j0 + sj
-    inside = (ti >= 0) & (tj >= 0) & (ti < w) & (tj < h)
-    truth = np.ones(ii.size, bool)
-    truth[inside] = occ[tj[inside], ti[inside]]
-    belief = grid[jj, ii]
-    union = (truth | belief).sum()
-    return float((truth & belief).sum() / union) if union else 1.0
-
-
 def episode(args: tuple[str, int, bool]) -> dict[str, Any]:
+    """One seeded world of ``family``: the shared runner of ``utak eval``
+    (:func:`utak.evaluate.runner.play`, not recorded) and the omniscient planner's actions."""
     family, seed, noisy = args
+    row, _ = play(family, seed, max_actions=400, noise=NOISE if noisy else None, record=False)
     world, text = task_scene(family, seed)
-    noise = NOISE if noisy else None
-    t = utak.Tabletop(world, noise=noise, seed=seed)
-    t0 = t.copy()
-    judge = Judge(parse(text), t)
-    path: list[tuple[float, float]] = []
-    body = TabletopBody(t, trace=path)
-    start = time.perf_counter()
-    run = Controller(text, noise=noise or (0.0, 0.0)).run(body, max_actions=400)
-    dt = time.perf_counter() - start
-    ok = judge(t, path).ok
+    dt = row["time"]
     return dict(
-        family=family, seed=seed, noisy=noisy, ok=ok, claimed=run.done, false=run.done and not ok, actions=run.actions,
-        hits=run.hits, replans=run.replans, iou=iou(run.model, t0, t), omni=omniscient(world, text),
-        ms=1e3 * dt / max(run.actions, 1), seconds=dt,
+        family=family, seed=seed, noisy=noisy, ok=row["success"], claimed=row["claimed"], false=row["claimed"] and not row["success"],
+        actions=row["actions"], hits=row["hits"], replans=row["replans"], iou=row["iou"], omni=omniscient(world, text),
+        ms=1e3 * dt / max(row["actions"], 1), seconds=dt,
     )
 
 

@@ -14,7 +14,7 @@ from utak import __version__
 from utak.errors import MissingDependency
 
 # Each name is a module utak.commands.<name> with ``add_parser(subparsers)`` and ``run(args)``.
-COMMANDS = ("demo", "repl", "render", "skeleton", "path", "move", "run", "replay")
+COMMANDS = ("demo", "repl", "render", "skeleton", "path", "move", "run", "replay", "view", "eval")
 
 
 def build_parser() -> argparse.ArgumentParser:

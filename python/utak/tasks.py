@@ -348,6 +348,8 @@ class Judge:
         anchor = _centre(t0.objects[self.obj].squares) if self.obj else t0.position
         self.room = int(self.labels[int(anchor[1]), int(anchor[0])])
         self.component = int(self.floor[int(anchor[1]), int(anchor[0])])
+        self._corners: dict[tuple[int, int], tuple[int, int] | None] = {}
+        self._sight: Any = None
         if task.place is not None and task.place.kind in ("room", "door") and self.count < 2:
             raise ValueError(f"task {task.text!r}: world {t0.world.name!r} has only {self.count} room(s) (doorways at most {places.DOOR_MAX} wide)")
 
@@ -373,7 +375,9 @@ class Judge:
         what = f"the {noun(self.task.obj)}" if self.task.verb == "push" else "Utak"
         if place.kind in ("corner", "side"):
             sense = places.sense_of(place.compass)  # type: ignore[arg-type]
-            c = places.corner_square(self.floor, self.component, sense)
+            if sense not in self._corners:  # the start's floor is fixed: compute it once
+                self._corners[sense] = places.corner_square(self.floor, self.component, sense)
+            c = self._corners[sense]
             best = max(squares, key=lambda s: sense[0] * s[0] + sense[1] * s[1])
             ok = c is not None and places.near_place(best, c, sense)
             return Verdict(ok, f"{what} {'at' if ok else 'not at'} the {place.compass} {place.kind} (its square {c}, nearest {best})")
@@ -384,7 +388,9 @@ class Judge:
         if place.kind == "around-corner":
             c0 = _centre(self.start.objects[self.obj].squares)
             c1 = _centre(squares)
-            v = places.visible(fixed(self.start), c0)
+            if self._sight is None:
+                self._sight = places.visible(fixed(self.start), c0)
+            v = self._sight
             ok = not bool(v[int(c1[1]), int(c1[0])])
             return Verdict(ok, f"{what} {'out of' if ok else 'still in'} sight of where it started")
         sq = set(t.objects[self.target].squares)

@@ -47,7 +47,9 @@ VERBS = ACTIONS + ("WORLD", "THLOOK", "TABLETOP", "HELP", "QUIT")
 ALIASES = {"ROLL": "SLIDE", "PUSH": "PUSHTO"}
 PREDEFINED = 9
 
-_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+# A row of the printed TABLE: one character per square, blanks between.
+_TABLE_ROW = re.compile(r"(?:[A-Z.*] )*[A-Z.*]")
+_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?", re.ASCII)
 _PI = re.compile(r"([+-]?)PI(?:/(.+))?", re.IGNORECASE)
 
 HELP = """commands (case-insensitive):
@@ -109,6 +111,8 @@ def _radians(tok: str, verb: str) -> float:
         d = _number(m.group(2), verb, "divisor of PI")
         if d == 0:
             raise CommandError(f"{verb}: {tok!r} divides PI by zero")
+        if not math.isfinite(math.pi / d):
+            raise CommandError(f"{verb}: {tok!r} is not a finite angle")
         return sign * math.pi / d
     if not _NUMBER.fullmatch(tok):
         raise CommandError(f"{verb}: angle {tok!r} is not a number of radians, PI or PI/n")
@@ -206,7 +210,7 @@ def parse(line: str) -> Command:
         return Command(verb, (_number(args[0], verb, "angle"),), f"(TURND {args[0]})")
     if verb == "WORLD":
         _arity(verb, args, 1, f"a world number 0-{PREDEFINED - 1}")
-        if not re.fullmatch(r"\d+", args[0]) or not 0 <= int(args[0]) < PREDEFINED:
+        if not re.fullmatch(r"[0-9]{1,3}", args[0]) or not 0 <= int(args[0]) < PREDEFINED:
             raise CommandError(f"WORLD: {args[0]!r} is not a predefined world 0-{PREDEFINED - 1}")
         return Command(verb, (int(args[0]),), f"(WORLD {int(args[0])})")
     _arity(verb, args, 0, "no arguments")
@@ -431,11 +435,15 @@ class Session:
         ('3', 'exact', 0.05)
         """
         o = transcript_options(text)
-        return cls(
-            o["world"] if world is None else world,
-            mode=o["mode"] if mode is None else mode,
-            epsilon=o["epsilon"] if epsilon is None else epsilon,
-        )
+        try:
+            return cls(
+                o["world"] if world is None else world,
+                mode=o["mode"] if mode is None else mode,
+                epsilon=o["epsilon"] if epsilon is None else epsilon,
+            )
+        except (ValueError, OSError) as e:
+            # A header's world that cannot be loaded, or an epsilon TABLETOP refuses.
+            raise CommandError(f"cannot start the transcript's session: {e}") from None
 
     def state(self) -> str:
         """The full display: TABLE, 3x3, retinal and tactile impressions."""
@@ -517,7 +525,8 @@ def script_lines(text: str) -> Iterator[str]:
     transcript = any(line.startswith("; utak repl transcript") for line in lines[:1])
     for line in lines:
         if transcript:
-            if line.startswith("* "):
+            # A TABLE row whose first square is Utak's ("* . . B", Utak in column 0) is output.
+            if line.startswith("* ") and not _TABLE_ROW.fullmatch(line):
                 yield line[2:]
         elif line.strip() and not line.lstrip().startswith(";"):
             yield line.strip()
@@ -543,7 +552,8 @@ def transcript_options(text: str) -> dict[str, Any]:
     lines = text.splitlines()
     if not lines or not lines[0].startswith("; utak repl transcript"):
         return opts
-    for n, line in enumerate(lines[1:5], start=2):
+    # Lines 2-4 only: line 5 is the world's name and task, which may read like an option.
+    for n, line in enumerate(lines[1:4], start=2):
         for key in ("world", "mode", "epsilon"):
             if not line.startswith(f"; {key}: "):
                 continue

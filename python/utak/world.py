@@ -62,6 +62,8 @@ class WorldError(ValueError):
 
     def __init__(self, object: str | None, field: str, message: str) -> None:
         self.object = object
+        # A field named by the input (an unknown key) may hold anything: keep it on one line.
+        field = "".join(c if c.isprintable() else repr(c)[1:-1] for c in field)
         self.field = field
         where = f"object {object!r}, field {field}" if object is not None else f"world field {field}"
         super().__init__(f"{where}: {message}")
@@ -200,12 +202,12 @@ class World:
 
                 try:
                     data = tomllib.loads(text)
-                except tomllib.TOMLDecodeError as e:
+                except ValueError as e:  # TOMLDecodeError, or an integer past 4300 digits
                     raise WorldError(None, "(file)", f"{p}: not valid TOML: {e}") from None
             else:
                 try:
                     data = json.loads(text)
-                except json.JSONDecodeError as e:
+                except ValueError as e:  # bad JSON, or an integer past Python's 4300 digits
                     raise WorldError(None, "(file)", f"{p}: not valid JSON: {e}") from None
         except RecursionError:
             raise WorldError(None, "(file)", f"{p}: nested too deeply to be a world") from None
@@ -291,6 +293,8 @@ def _short(v: Any) -> str:
         text = repr(v)
     except ValueError:  # an int past Python's digit limit for str()
         return f"an integer of about {int(v).bit_length() * 0.30103:.0f} digits"
+    except RecursionError:  # lists nested thousands deep
+        return f"a {type(v).__name__} nested too deeply to print"
     return text if len(text) <= 60 else text[:57] + "..."
 
 

@@ -398,8 +398,11 @@ impl PyTabletop {
         self.inner.fingerprint()
     }
 
-    /// Raise ValueError if any digital representations overlap (overlay aside) or the TABLE
-    /// differs from the objects' representations.
+    /// Raise ValueError (naming the object or Utak and the field) unless the state is one
+    /// TABLETOP can be in: finite poses and positions, every object's vertices on the TABLE,
+    /// the TABLE showing the objects' digital representations, no overlap (digital
+    /// representations in the digital modes, the overlay aside; Cartesian interiors in the
+    /// Cartesian ones), no movable object on the verge, Utak free, only a movable object held.
     fn check_invariants(&self) -> PyResult<()> {
         self.inner.check_invariants().map_err(PyValueError::new_err)
     }
@@ -431,15 +434,27 @@ impl PyTabletop {
         )
     }
 
-    /// Restore a state saved by `poses()`; refused (ValueError, nothing changed) if it does
-    /// not fit this world.
+    /// Restore a state saved by `poses()`; refused (ValueError naming the object or Utak and
+    /// the field at fault, nothing changed) unless it is a state of this world by the rules a
+    /// world is loaded by, in the mode in force: finite numbers, movable objects on the TABLE
+    /// and off the verge, no overlap, Utak free, only a movable object held, fixed objects
+    /// where they are.
     fn restore(
         &mut self,
         position: (f64, f64),
         heading: f64,
-        holding: Option<usize>,
+        holding: Option<i64>,
         poses: Vec<(f64, f64, f64)>,
     ) -> PyResult<()> {
+        let n = self.inner.bodies().len();
+        let holding = match holding {
+            Some(k) if k < 0 || k as u64 >= n as u64 => {
+                return Err(PyValueError::new_err(format!(
+                    "restore: field holding: {k} names no object (there are {n})"
+                )))
+            }
+            k => k.map(|k| k as usize),
+        };
         let poses: Vec<(f64, P2)> = poses
             .into_iter()
             .map(|(t, x, y)| (t, P2::new(x, y)))

@@ -4,7 +4,7 @@
 //! (`OK`, `HIT!`, `NIL`); a refused action changes nothing.
 
 use crate::digital::digitize;
-use crate::geom::{direction, P2};
+use crate::geom::{direction, P2, TOL};
 use crate::sweep::Ignore;
 use crate::tabletop::{Action, ActionResult, Mode, Response, Tabletop, EMPTY, VERGE};
 
@@ -395,42 +395,203 @@ impl Tabletop {
         }
     }
 
-    /// Whether no two digital representations overlap and every object's recorded squares
-    /// are its digital representation (the invariant after every action, SPEC §2).
+    /// Whether the state is one TABLETOP can be in (the invariant after every action, SPEC
+    /// §2), by the rules a world is loaded by:
+    ///
+    /// - Utak's position and heading and every object's pose and vertices are finite numbers,
+    ///   Utak is on the TABLE and every object's vertices lie on it;
+    /// - the held object, if any, exists and is movable;
+    /// - the TABLE shows the verge's and the objects' digital representations, and every
+    ///   object's recorded squares are its digital representation;
+    /// - in the digital modes (`digital`, `thesis1979`): no two digital representations share
+    ///   a square, except a fixed object's with the verge; no square in or on whose closed
+    ///   area Utak lies is occupied, except by a movable object (the overlay case of
+    ///   III.1.2.1: the object he holds or just let go);
+    /// - in the Cartesian modes (`exact`, `focus`), where digital representations may share
+    ///   squares (the TABLE is only the broad phase): no movable object's interior overlaps
+    ///   another object or the outside of the verge by more than [`crate::geom::TOL`], and
+    ///   Utak is neither inside an object nor outside the verge (deeper than `TOL`).
+    ///
+    /// The error names the object (or Utak) and the field, as a [`crate::world::WorldError`]
+    /// does: `object "box", field pose: shares square (3, 4) with object "wall"`.
     pub fn check_invariants(&self) -> Result<(), String> {
-        let mut seen = vec![EMPTY; self.w * self.h];
-        for (i, j) in (0..self.w * self.h).map(|s| (s % self.w, s / self.w)) {
-            if self.owner[j * self.w + i] == VERGE {
-                seen[j * self.w + i] = VERGE;
+        self.scalar_fault()?;
+        for b in &self.bodies {
+            let obj = |f: &str| format!("object {:?}, field pose: {f}", b.name);
+            if !(b.theta().is_finite() && b.offset().is_finite()) {
+                return Err(obj(&format!(
+                    "({}, ({}, {})) is not a finite pose",
+                    b.theta(),
+                    b.offset().x,
+                    b.offset().y
+                )));
+            }
+            if let Some(f) = self.off_table(b.current()) {
+                return Err(obj(&f));
             }
         }
+        self.table_fault()?;
+        if self.cfg.mode.is_cartesian() {
+            self.cartesian_fault()?;
+        }
+        self.utak_fault()
+    }
+
+    /// Utak's position and heading finite and on the TABLE, the held object movable.
+    pub(crate) fn scalar_fault(&self) -> Result<(), String> {
+        let p = self.utak;
+        if !(p.is_finite() && p.x >= 0.0 && p.y >= 0.0 && p.x < self.w as f64 && p.y < self.h as f64) {
+            return Err(format!("field utak.position: ({}, {}) is not on the {} x {} TABLE", p.x, p.y, self.w, self.h));
+        }
+        if !self.heading.is_finite() {
+            return Err(format!("field utak.heading: {} is not a finite number", self.heading));
+        }
+        match self.holding {
+            Some(k) if k >= self.bodies.len() => {
+                Err(format!("field holding: {k} names no object (there are {})", self.bodies.len()))
+            }
+            Some(k) if !self.bodies[k].movable => {
+                Err(format!("field holding: object {:?} is fixed; only a movable object can be held", self.bodies[k].name))
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// The first vertex that is not a finite point of the TABLE, described.
+    pub(crate) fn off_table(&self, ring: &[P2]) -> Option<String> {
+        let (w, h) = (self.w as f64, self.h as f64);
+        ring.iter().position(|p| !(p.x >= 0.0 && p.x <= w && p.y >= 0.0 && p.y <= h)).map(|v| {
+            format!("vertex {v} at ({}, {}) lies off the {} x {} TABLE", ring[v].x, ring[v].y, self.w, self.h)
+        })
+    }
+
+    /// The TABLE against the digital representations computed afresh: in the digital modes
+    /// no square shared (but a fixed object's with the verge), in every mode the TABLE
+    /// showing the verge, else the lowest-numbered object on each square.
+    pub(crate) fn table_fault(&self) -> Result<(), String> {
+        let (w, h) = (self.w, self.h);
         let cartesian = self.cfg.mode.is_cartesian();
+        let mut seen = vec![EMPTY; w * h];
+        let (fw, fh) = (w as f64 + 2.0, h as f64 + 2.0);
+        let frame = [P2::new(-2.0, -2.0), P2::new(fw, -2.0), P2::new(fw, fh), P2::new(-2.0, fh)];
+        digitize(&[&frame[..], &self.verge[..]], w, h, |i, j| seen[j * w + i] = VERGE);
+        let name = |c: u16| match c {
+            VERGE => "the verge".to_string(),
+            c => format!("object {:?}", self.bodies[(c - 2) as usize].name),
+        };
         for (k, b) in self.bodies.iter().enumerate() {
+            let code = k as u16 + 2;
             let mut fault = None;
-            digitize(&[b.current()], self.w, self.h, |i, j| {
-                let s = j * self.w + i;
+            let mut squares = Vec::new();
+            digitize(&[b.current()], w, h, |i, j| {
+                let s = j * w + i;
+                squares.push(s as u32);
                 match seen[s] {
-                    EMPTY => seen[s] = k as u16 + 2,
+                    EMPTY => seen[s] = code,
                     VERGE if !b.movable || cartesian => {}
-                    c if !cartesian => fault = Some(format!("object {:?} overlaps code {c} at ({i}, {j})", b.name)),
-                    _ => {}
+                    _ if cartesian => {}
+                    c => {
+                        if fault.is_none() {
+                            fault = Some((c, i, j));
+                        }
+                    }
                 }
             });
-            if let Some(f) = fault {
-                return Err(f);
+            if let Some((c, i, j)) = fault {
+                // Name the object that moved: the movable one of the two.
+                let other_movable = c >= 2 && self.bodies[(c - 2) as usize].movable;
+                let (at, with) = if !b.movable && other_movable { (name(c), name(code)) } else { (name(code), name(c)) };
+                return Err(format!("{at}, field pose: shares square ({i}, {j}) with {with}"));
+            }
+            // A fixed object's squares shared with the verge show as verge and are not its.
+            if !b.movable {
+                squares.retain(|&s| seen[s as usize] != VERGE);
+            }
+            if squares != b.squares {
+                return Err(format!("object {:?}: its recorded squares are not its digital representation", b.name));
             }
         }
-        if !cartesian && seen != self.owner {
-            return Err("the TABLE differs from the objects' digital representations".into());
+        if let Some(s) = (0..w * h).find(|&s| seen[s] != self.owner[s]) {
+            return Err(format!(
+                "the TABLE shows {} on square ({}, {}), the digital representations {}",
+                self.code_name(self.owner[s]),
+                s % w,
+                s / w,
+                self.code_name(seen[s])
+            ));
         }
-        if !cartesian {
-            let (i, j) = self.utak_square();
-            let c = self.code(i, j);
-            let overlay_ok = c >= 2 && self.bodies[(c - 2) as usize].movable;
-            if c != EMPTY && !overlay_ok {
-                return Err(format!("Utak's square ({i}, {j}) is occupied by code {c}"));
+        Ok(())
+    }
+
+    /// The Cartesian modes: no movable object overlapping another object or the outside of
+    /// the verge (open interiors, deeper than `TOL`), Utak not outside the verge.
+    pub(crate) fn cartesian_fault(&self) -> Result<(), String> {
+        for (k, b) in self.bodies.iter().enumerate() {
+            if !b.movable {
+                continue;
+            }
+            let mut fault: Option<usize> = None;
+            for tri in b.triangles() {
+                self.cartesian_pieces(crate::geom::Aabb::of(&tri), Some(k), |g, piece| {
+                    // Pairs of movable objects once; fixed ones never move.
+                    let skip = g < self.bodies.len() && self.bodies[g].movable && g < k;
+                    if fault.is_none() && !skip && crate::contact::overlap(&tri, piece) {
+                        fault = Some(g);
+                    }
+                });
+                if fault.is_some() {
+                    break;
+                }
+            }
+            if let Some(g) = fault {
+                let what = if g == self.bodies.len() {
+                    "reaches outside the verge".to_string()
+                } else {
+                    format!("overlaps object {:?}", self.bodies[g].name)
+                };
+                return Err(format!("object {:?}, field pose: {what}", b.name));
+            }
+        }
+        let p = self.utak;
+        if self.verge_pieces.iter().any(|t| inside_deeper(t, p)) {
+            return Err(format!("field utak.position: ({}, {}) lies outside the verge", p.x, p.y));
+        }
+        Ok(())
+    }
+
+    /// Utak free: in the digital modes not in or on an occupied square, except a movable
+    /// object's (the overlay case: after a letgo he may even slide on inside its polygon, as
+    /// far as his own square goes); in the Cartesian modes not inside an object.
+    pub(crate) fn utak_fault(&self) -> Result<(), String> {
+        let p = self.utak;
+        if !self.cfg.mode.is_cartesian() {
+            for (i, j) in self.closed_squares_at(p) {
+                let c = self.code(i, j);
+                let overlay = c >= 2 && self.bodies[(c - 2) as usize].movable;
+                if c != EMPTY && !overlay {
+                    return Err(format!(
+                        "field utak.position: ({}, {}) is in or on square ({i}, {j}) of {}",
+                        p.x,
+                        p.y,
+                        self.code_name(c)
+                    ));
+                }
+            }
+            return Ok(());
+        }
+        for b in &self.bodies {
+            if b.aabb().inflated(TOL).meets(crate::geom::Aabb::of(&[p])) && inside_deeper(b.current(), p) {
+                return Err(format!("field utak.position: ({}, {}) is inside object {:?}", p.x, p.y, b.name));
             }
         }
         Ok(())
     }
+}
+
+/// Whether `p` lies inside the ring deeper than [`TOL`] (boundary and near-boundary points
+/// do not count).
+fn inside_deeper(ring: &[P2], p: P2) -> bool {
+    let n = ring.len();
+    crate::geom::point_in_ring(ring, p)
+        && (0..n).all(|k| crate::geom::point_segment_distance(p, ring[k], ring[(k + 1) % n]) > TOL)
 }

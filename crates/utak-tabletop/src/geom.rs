@@ -162,41 +162,10 @@ pub fn segments_meet(a: P2, b: P2, c: P2, d: P2) -> bool {
 /// Whether a ring is a simple polygon: at least 3 vertices, no repeated consecutive vertices,
 /// no two non-adjacent edges meeting, adjacent edges meeting only at their shared vertex, and
 /// positive area. Returns a description of the first fault found.
+///
+/// `O(n log n)` with exact predicates: see [`crate::simple`] (a Shamos-Hoey sweep).
 pub fn simple_polygon_fault(ring: &[P2]) -> Option<String> {
-    let n = ring.len();
-    if n < 3 {
-        return Some(format!("has {n} vertices, needs at least 3"));
-    }
-    if let Some(k) = ring.iter().position(|p| !p.is_finite()) {
-        return Some(format!("vertex {k} is not a finite number"));
-    }
-    for k in 0..n {
-        if ring[k] == ring[(k + 1) % n] {
-            return Some(format!("vertices {k} and {} coincide", (k + 1) % n));
-        }
-    }
-    if signed_area2(ring).abs() < 1e-12 {
-        return Some("is degenerate (zero area)".to_string());
-    }
-    for i in 0..n {
-        let (a, b) = (ring[i], ring[(i + 1) % n]);
-        for j in i + 1..n {
-            let (c, d) = (ring[j], ring[(j + 1) % n]);
-            let adjacent = j == i + 1 || (i == 0 && j == n - 1);
-            if adjacent {
-                // Adjacent edges share one vertex; they must not fold back onto each other.
-                let (p, q, r) = if j == i + 1 { (a, b, d) } else { (c, d, b) };
-                if orient(p, q, r) == 0.0 && (r - q).dot(p - q) > 0.0 {
-                    return Some(format!("edges {i} and {j} fold back onto each other"));
-                }
-                continue;
-            }
-            if segments_meet(a, b, c, d) {
-                return Some(format!("self-intersects (edges {i} and {j} meet)"));
-            }
-        }
-    }
-    None
+    crate::simple::simple_polygon_fault(ring)
 }
 
 /// A ring in counter-clockwise order (reversed copy when it was clockwise).

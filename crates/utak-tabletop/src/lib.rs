@@ -22,6 +22,7 @@ pub mod geom;
 pub mod probe;
 pub mod scenes;
 pub mod senses;
+pub mod simple;
 mod sweep;
 pub mod tabletop;
 pub mod triangulate;

@@ -229,10 +229,11 @@ impl Tabletop {
             let mut b = Body::new(&o.name, o.colour as u8, o.movable, o.polygon.clone());
             let code = k as u16 + 2;
             let mut fault = None;
-            let mut inner = 0usize;
+            let (mut inner, mut any) = (0usize, 0usize);
             let mut squares = Vec::new();
             digitize(&[b.current()], w, h, |i, j| {
                 let s = j * w + i;
+                any += 1;
                 match owner[s] {
                     EMPTY => {
                         owner[s] = code;
@@ -252,8 +253,20 @@ impl Tabletop {
             if let Some(f) = fault {
                 return Err(WorldError::new(name, "polygon", f));
             }
+            if any == 0 {
+                // Its vertices are on the TABLE, so it reaches no square's interior by more
+                // than TOL anywhere: a sliver the TABLE cannot show (SPEC §2: degenerate).
+                return Err(WorldError::new(
+                    name,
+                    "polygon",
+                    format!(
+                        "polygon is degenerate: it is nowhere more than {TOL:e} thick (area {:e}), so it covers no square",
+                        crate::geom::signed_area2(&o.polygon).abs() / 2.0
+                    ),
+                ));
+            }
             if inner == 0 {
-                return Err(WorldError::new(name, "polygon", "lies outside the verge"));
+                return Err(WorldError::new(name, "polygon", "lies outside the verge (all its squares are verge)"));
             }
             b.squares = squares;
             bodies.push(b);
@@ -312,7 +325,7 @@ impl Tabletop {
         }
     }
 
-    fn code_name(&self, c: u16) -> String {
+    pub(crate) fn code_name(&self, c: u16) -> String {
         match c {
             EMPTY => "nothing".into(),
             VERGE => "the verge".into(),
@@ -457,22 +470,55 @@ impl Tabletop {
     }
 
     /// Restore a state saved by [`Tabletop::poses`] on a tabletop built from the same world.
-    /// Refused, changing nothing, when the counts do not match or the poses would make
-    /// digital representations overlap.
+    ///
+    /// The state is validated as a world is at load, in the way of the mode in force (see
+    /// [`Tabletop::check_invariants`]): finite numbers, every movable object's vertices on the
+    /// TABLE, no overlap (digital representations in the digital modes, Cartesian interiors
+    /// in the Cartesian ones), no movable object on the verge, Utak free, only a movable
+    /// object held, fixed objects where they are. Refused, changing nothing, with an error
+    /// naming the object (or Utak) and the field at fault.
+    ///
+    /// ```
+    /// use utak_tabletop::{world::{WorldSpec, ObjectSpec}, geom::P2, Config, Tabletop};
+    /// let mut w = WorldSpec::room(10, 10, P2::new(2.5, 2.5));
+    /// w.objects.push(ObjectSpec { name: "box".into(), colour: 'A', movable: true,
+    ///     polygon: vec![P2::new(5.0, 5.0), P2::new(6.0, 5.0), P2::new(6.0, 6.0), P2::new(5.0, 6.0)] });
+    /// let mut t = Tabletop::new(&w, Config::default()).unwrap();
+    /// let (p, h, k, mut poses) = t.poses();
+    /// poses[0].1 = P2::new(-4.8, 0.0);          // the box onto the verge
+    /// let e = t.restore(p, h, k, &poses).unwrap_err();
+    /// assert!(e.starts_with("object \"box\", field pose: shares square"), "{e}");
+    /// assert_eq!(t.bodies()[0].offset(), P2::new(0.0, 0.0));   // nothing changed
+    /// ```
     pub fn restore(&mut self, utak: P2, heading: f64, holding: Option<usize>, poses: &[(f64, P2)]) -> Result<(), String> {
         if poses.len() != self.bodies.len() {
-            return Err(format!("{} poses for {} objects", poses.len(), self.bodies.len()));
+            return Err(format!("field poses: {} poses for {} objects", poses.len(), self.bodies.len()));
         }
-        if holding.is_some_and(|k| k >= self.bodies.len()) {
-            return Err("holding names no object".into());
+        for (b, &(theta, off)) in self.bodies.iter().zip(poses) {
+            if !(theta.is_finite() && off.is_finite()) {
+                return Err(format!("object {:?}, field pose: ({theta}, ({}, {})) is not a finite pose", b.name, off.x, off.y));
+            }
+            if !b.movable && (theta, off) != (b.theta(), b.offset()) {
+                return Err(format!(
+                    "object {:?}, field pose: the object is fixed; its pose stays ({}, ({}, {}))",
+                    b.name,
+                    b.theta(),
+                    b.offset().x,
+                    b.offset().y
+                ));
+            }
         }
         let mut next = self.clone();
         next.utak = utak;
         next.heading = heading;
         next.holding = holding;
+        next.scalar_fault()?;
         for (k, &(theta, off)) in poses.iter().enumerate() {
             if next.bodies[k].movable {
                 next.bodies[k].set_pose(theta, off);
+                if let Some(f) = next.off_table(next.bodies[k].current()) {
+                    return Err(format!("object {:?}, field pose: {f}", next.bodies[k].name));
+                }
             }
         }
         for k in 0..next.bodies.len() {
@@ -490,9 +536,7 @@ impl Tabletop {
                 next.redraw(k);
             }
         }
-        if !next.cfg.mode.is_cartesian() {
-            next.check_invariants()?;
-        }
+        next.check_invariants()?;
         *self = next;
         Ok(())
     }
@@ -545,6 +589,205 @@ impl Tabletop {
             // Squares lists are in increasing order (digitize goes row by row).
             let first = near.iter().find(|&&m| self.bodies[m].squares.binary_search(&s).is_ok());
             self.owner[s as usize] = first.map_or(EMPTY, |&m| m as u16 + 2);
+        }
+    }
+}
+
+#[cfg(test)]
+mod load_tests {
+    use super::*;
+    use crate::world::ObjectSpec;
+
+    fn load(polygon: Vec<P2>, movable: bool) -> Result<Tabletop, WorldError> {
+        let mut w = WorldSpec::room(20, 20, P2::new(2.5, 2.5));
+        w.objects.push(ObjectSpec { name: "sliver".into(), colour: 'S', movable, polygon });
+        Tabletop::new(&w, Config::default())
+    }
+
+    #[test]
+    fn a_sliver_is_degenerate_not_outside_the_verge() {
+        let tri = vec![P2::new(10.0, 10.0), P2::new(11.0, 10.0), P2::new(10.5, 10.000000000002)];
+        for movable in [false, true] {
+            let e = load(tri.clone(), movable).unwrap_err();
+            assert_eq!((e.object.as_deref(), e.field.as_str()), (Some("sliver"), "polygon"));
+            assert!(e.message.contains("degenerate") && e.message.contains("covers no square"), "{e}");
+            assert!(!e.message.contains("verge"), "{e}");
+        }
+        // A thin but long sliver too.
+        let e = load(vec![P2::new(3.0, 4.0), P2::new(15.0, 4.0), P2::new(15.0, 4.0 + 5e-10)], true).unwrap_err();
+        assert!(e.message.contains("degenerate"), "{e}");
+        // Outside the verge is still said so.
+        let e = load(vec![P2::new(0.1, 10.0), P2::new(0.4, 10.0), P2::new(0.3, 12.0)], false).unwrap_err();
+        assert!(e.message.contains("outside the verge"), "{e}");
+    }
+}
+
+#[cfg(test)]
+mod restore_tests {
+    //! Restoring a state validates it as a world is validated at load, in every mode; and
+    //! `check_invariants` checks what it claims.
+    use super::*;
+    use crate::world::ObjectSpec;
+
+    const MODES: [Mode; 4] = [Mode::Digital, Mode::Thesis1979, Mode::Exact, Mode::Focus];
+
+    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Vec<P2> {
+        vec![P2::new(x0, y0), P2::new(x1, y0), P2::new(x1, y1), P2::new(x0, y1)]
+    }
+
+    /// A 12 x 12 room: a movable box, a fixed wall off the grid lines, Utak near the SW.
+    fn world(mode: Mode) -> Tabletop {
+        let mut w = WorldSpec::room(12, 12, P2::new(2.5, 2.5));
+        w.objects.push(ObjectSpec { name: "box".into(), colour: 'A', movable: true, polygon: rect(5.0, 5.0, 6.0, 6.0) });
+        w.objects.push(ObjectSpec { name: "wall".into(), colour: 'W', movable: false, polygon: rect(8.5, 2.0, 9.5, 10.0) });
+        Tabletop::new(&w, Config { mode, ..Default::default() }).unwrap()
+    }
+
+    /// Restore with the box at `off`, expecting a refusal that mentions every one of `says`
+    /// and changes nothing.
+    fn refused(mode: Mode, utak: P2, holding: Option<usize>, poses: &[(f64, P2)], says: &[&str]) {
+        let mut t = world(mode);
+        let before = t.fingerprint();
+        let e = t.restore(utak, 0.0, holding, poses).expect_err(&format!("{mode:?}: {poses:?} {utak:?} accepted"));
+        for s in says {
+            assert!(e.contains(s), "{mode:?}: {e:?} does not say {s:?}");
+        }
+        assert_eq!(t.fingerprint(), before, "{mode:?}: a refused restore changed the state");
+        t.check_invariants().unwrap();
+    }
+
+    fn poses(box_off: P2) -> Vec<(f64, P2)> {
+        vec![(0.0, box_off), (0.0, P2::default())]
+    }
+
+    const U: P2 = P2::new(2.5, 2.5);
+
+    #[test]
+    fn non_finite_poses_are_refused() {
+        for mode in MODES {
+            refused(mode, U, None, &[(f64::NAN, P2::default()), (0.0, P2::default())], &["object \"box\"", "field pose", "finite"]);
+            refused(mode, U, None, &poses(P2::new(f64::INFINITY, 0.0)), &["object \"box\"", "field pose", "finite"]);
+            refused(mode, P2::new(f64::NAN, 2.5), None, &poses(P2::default()), &["utak.position"]);
+            let mut t = world(mode);
+            let e = t.restore(U, f64::NAN, None, &poses(P2::default())).unwrap_err();
+            assert!(e.contains("utak.heading"), "{e}");
+        }
+    }
+
+    #[test]
+    fn objects_off_the_table_or_on_the_verge_are_refused() {
+        for mode in MODES {
+            refused(mode, U, None, &poses(P2::new(-20.0, 0.0)), &["object \"box\"", "field pose", "off the 12 x 12 TABLE"]);
+            refused(mode, U, None, &poses(P2::new(0.0, 6.5)), &["object \"box\"", "field pose", "off the 12 x 12 TABLE"]);
+            // Onto the verge ring (x in [0.3, 1.3]): on verge squares, and outside the verge polygon.
+            let says: &[&str] = if mode.is_cartesian() { &["reaches outside the verge"] } else { &["shares square", "the verge"] };
+            refused(mode, U, None, &poses(P2::new(-4.7, 0.0)), &[&["object \"box\"", "field pose"][..], says].concat());
+        }
+    }
+
+    #[test]
+    fn overlapping_objects_are_refused() {
+        for mode in MODES {
+            // The box over the wall's west side.
+            let says: &[&str] = if mode.is_cartesian() { &["overlaps object \"wall\""] } else { &["shares square", "with object \"wall\""] };
+            refused(mode, U, None, &poses(P2::new(3.0, 0.0)), &[&["object \"box\"", "field pose"][..], says].concat());
+        }
+        // Squares shared with a Cartesian gap of 0.3: refused in the digital modes, a state
+        // the Cartesian ones reach.
+        for mode in MODES {
+            let mut t = world(mode);
+            let r = t.restore(U, 0.0, None, &poses(P2::new(2.2, 0.0)));
+            assert_eq!(r.is_ok(), mode.is_cartesian(), "{mode:?}: {r:?}");
+            t.check_invariants().unwrap();
+        }
+    }
+
+    #[test]
+    fn holding_only_a_movable_object() {
+        for mode in MODES {
+            refused(mode, U, Some(1), &poses(P2::default()), &["field holding", "\"wall\" is fixed"]);
+            refused(mode, U, Some(2), &poses(P2::default()), &["field holding", "names no object"]);
+        }
+    }
+
+    #[test]
+    fn fixed_objects_stay() {
+        for mode in MODES {
+            let p = vec![(0.0, P2::default()), (0.0, P2::new(-1.0, 0.0))];
+            refused(mode, U, None, &p, &["object \"wall\"", "field pose", "fixed"]);
+        }
+    }
+
+    #[test]
+    fn utak_must_be_free() {
+        for mode in MODES {
+            // Inside the fixed wall, on its boundary, in the verge, off the TABLE.
+            refused(mode, P2::new(9.0, 5.5), None, &poses(P2::default()), &["utak.position", "wall"]);
+            refused(mode, P2::new(0.2, 5.5), None, &poses(P2::default()), &["utak.position"]);
+            refused(mode, P2::new(12.5, 5.5), None, &poses(P2::default()), &["utak.position", "not on the 12 x 12 TABLE"]);
+            if !mode.is_cartesian() {
+                refused(mode, P2::new(8.0, 5.5), None, &poses(P2::default()), &["utak.position", "in or on square (8, 5)", "wall"]);
+            }
+        }
+        // Inside the movable box: the overlay case of the digital modes (his square in the
+        // object he just let go, where he may slide on); never in the Cartesian ones.
+        for mode in MODES {
+            let mut t = world(mode);
+            let r = t.restore(P2::new(5.5, 5.5), 0.0, None, &poses(P2::default()));
+            if mode.is_cartesian() {
+                assert!(r.unwrap_err().contains("is inside object \"box\""));
+            } else {
+                r.unwrap();
+                t.check_invariants().unwrap();
+            }
+        }
+    }
+
+    #[test]
+    fn saved_states_restore_exactly() {
+        for mode in MODES {
+            let mut t = world(mode);
+            t.slide(2.0, std::f64::consts::FRAC_PI_2).unwrap();
+            t.slide(3.0, 0.0).unwrap();
+            assert_eq!(t.hold(crate::Grasp::Any).unwrap().response, Response::Ok, "{mode:?}");
+            t.pushto(1.5, std::f64::consts::FRAC_PI_2).unwrap();
+            t.turn(0.4).unwrap();
+            t.check_invariants().unwrap();
+            let (p, h, k, ps) = t.poses();
+            let mut u = world(mode);
+            u.restore(p, h, k, &ps).unwrap();
+            assert_eq!(u.fingerprint(), t.fingerprint(), "{mode:?}");
+            u.check_invariants().unwrap();
+        }
+    }
+
+    #[test]
+    fn check_invariants_sees_bad_states() {
+        for mode in MODES {
+            type Spoil<'a> = &'a dyn Fn(&mut Tabletop);
+            let bad: [(&str, Spoil); 6] = [
+                ("finite", &|t| {
+                    t.bodies[0].set_pose(f64::NAN, P2::default());
+                    t.redraw(0);
+                }),
+                ("off the 12 x 12 TABLE", &|t| {
+                    t.bodies[0].set_pose(0.0, P2::new(-20.0, 0.0));
+                    t.redraw(0);
+                }),
+                ("wall", &|t| {
+                    t.bodies[0].set_pose(0.0, P2::new(3.0, 0.0));
+                    t.redraw(0);
+                }),
+                ("field holding", &|t| t.holding = Some(1)),
+                ("utak.position", &|t| t.utak = P2::new(9.0, 5.5)),
+                ("utak.heading", &|t| t.heading = f64::INFINITY),
+            ];
+            for (says, spoil) in bad {
+                let mut t = world(mode);
+                spoil(&mut t);
+                let e = t.check_invariants().expect_err(&format!("{mode:?}: {says}"));
+                assert!(e.contains(says), "{mode:?}: {e:?} does not say {says:?}");
+            }
         }
     }
 }

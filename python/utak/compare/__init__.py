@@ -3,6 +3,7 @@
 See ``docs/compare.md``.
 """
 
+from utak.compare import howden as howden
 from utak.compare import pathfinders as pathfinders
 from utak.compare.funt import FuntRotation, exact_rotation, funt_rotate, funt_sequence
 

@@ -44,3 +44,17 @@ def positive(text: str) -> float:
     if not (math.isfinite(v) and v > 0):
         raise argparse.ArgumentTypeError(f"{text!r} must be a finite number > 0")
     return v
+
+
+def noise(text: str | None) -> tuple[float, float] | None:
+    """``--noise AMOUNT,DEGREES`` (randomised action effects) as ``(amount, radians)``; None
+    stays None. A fault is a ValueError naming the option (reported by the CLI in one line)."""
+    if text is None:
+        return None
+    try:
+        a, d = (float(v) for v in text.split(","))
+    except ValueError:
+        raise ValueError(f"--noise {text!r}: expected AMOUNT,DEGREES such as 0.05,2") from None
+    if not (math.isfinite(a) and math.isfinite(d)):
+        raise ValueError(f"--noise {text!r}: AMOUNT and DEGREES must be finite numbers")
+    return a, math.radians(d)

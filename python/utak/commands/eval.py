@@ -14,7 +14,6 @@ stopped. The summary table is printed and the figure written next to the output
 from __future__ import annotations
 
 import argparse
-import math
 from pathlib import Path
 
 from utak.commands import _args
@@ -40,18 +39,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(run=run)
 
 
-def _noise(text: str | None) -> tuple[float, float] | None:
-    if text is None:
-        return None
-    try:
-        a, d = (float(v) for v in text.split(","))
-    except ValueError:
-        raise ValueError(f"--noise {text!r}: expected AMOUNT,DEGREES such as 0.05,2") from None
-    if not (math.isfinite(a) and math.isfinite(d)):
-        raise ValueError(f"--noise {text!r}: AMOUNT and DEGREES must be finite numbers")
-    return a, math.radians(d)
-
-
 def run(args: argparse.Namespace) -> int:
     from utak.evaluate import evaluate, families, summary
 
@@ -66,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
         address=args.address,
         controller=args.controller,
         max_actions=args.max_actions,
-        noise=_noise(args.noise),
+        noise=_args.noise(args.noise),
         progress=not args.quiet,
     )
     print(f"{out.output}: {len(out.rows)} episodes ({len(out.ran)} run now, {out.skipped} already done); controller {args.controller}")

@@ -12,7 +12,6 @@ word, an object the world has not got) before any action.
 from __future__ import annotations
 
 import argparse
-import math
 from typing import Any
 
 import utak
@@ -36,16 +35,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(run=run)
 
 
-def _noise(text: str | None) -> tuple[float, float] | None:
-    if text is None:
-        return None
-    try:
-        a, d = (float(v) for v in text.split(","))
-    except ValueError as e:
-        raise ValueError(f"--noise {text!r}: expected AMOUNT,DEGREES such as 0.05,2") from e
-    return a, math.radians(d)
-
-
 def run(args: argparse.Namespace) -> int:
     spec: int | str = int(args.world) if str(args.world).isdigit() else args.world
     world = utak.World.coerce(spec)
@@ -53,7 +42,7 @@ def run(args: argparse.Namespace) -> int:
     if not text:
         raise ValueError(f"world {world.name!r} has no task of its own: give --task")
     task = parse(text)
-    noise = _noise(args.noise)
+    noise = _args.noise(args.noise)
     t = utak.Tabletop(world, noise=noise, seed=args.seed)
     judge = Judge(task, t)  # an object the world cannot have fails here, before any action
     path: list[tuple[float, float]] = []

@@ -80,13 +80,13 @@ class Tabletop:
         Contact computation: the thesis's TABLE (default); the thesis's implemented 10-degree
         turns; Cartesian contacts (cure 1 of III.3); Cartesian with focus-method slides (cure 2).
     epsilon : float
-        Back-off distance of every halted motion.
+        Back-off distance of every halted motion, in (0, 1).
     min_gap : float
         In the Cartesian modes a gap narrower than this stops Utak.
     strict_grasp : bool
         The grasp rule of figure III.13.
     focus_levels : int
-        Levels of the focus method.
+        Levels of the focus method, 0 to 30.
     noise : (float, float), optional
         Randomised action effects (research problem 1(d)): each motion's amount is scaled by
         ``1 + noise[0] * N(0, 1)`` and its direction turned by ``noise[1] * N(0, 1)`` radians;

@@ -15,9 +15,9 @@ random, for a longer hunt):
 3. transcripts: a transcript made by a session replays identically
    (:func:`utak.repl.replay`); a mutated one replays or raises a named error of the package.
 
-Faults found and not yet fixed are pinned by the ``xfail(strict=False)`` tests at the end (one
-minimal reproducer each); the fuzz targets above keep clear of exactly those inputs, so they
-stay green while still covering everything else.
+Faults found are pinned by the tests at the end (one minimal reproducer each), marked
+``xfail(strict=False)`` while not yet fixed; the fuzz targets above keep clear of exactly the
+inputs of those still open, so they stay green while still covering everything else.
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ from typing import Any
 
 import pytest
 from conftest import DEEP
-from hypothesis import HealthCheck, Phase, assume, given, settings
+from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
 import utak
@@ -54,11 +54,6 @@ FUZZ = settings(
 
 #: The pinned faults' fuzz targets: no shrinking (they fail until fixed; then drop this).
 FUZZ_PINNED = settings(FUZZ, phases=(Phase.explicit, Phase.generate))
-
-#: Python refuses to convert integer strings longer than this (``sys.get_int_max_str_digits``).
-#: Turns whose angle the thesis1979 mode can afford: it steps 10 degrees at a time, so its
-#: time grows with the angle (see test_thesis1979_huge_turn_terminates).
-THESIS_TURN_MAX = 1e3
 
 PREDEFINED = [World.predefined(n).to_dict() for n in range(9)]
 
@@ -177,22 +172,6 @@ NUMBERS: list[Any] = [2**64, 10**400, -(10**400), 2**1024, math.nan, math.inf, -
                       1e300, 1e-300, 1e9, -1, 0, 16384, 16385, 0.5, 47.5, 48, True, "1", None, [1], 2**53 + 1]  # fmt: skip
 
 
-def overflowing(v: Any) -> bool:
-    """Whether a world holds a finite coordinate so large that products of coordinates
-    overflow: the core's polygon check then panics (pinned below)."""
-    if isinstance(v, dict):
-        return any(overflowing(c) for c in v.values())
-    if isinstance(v, list):
-        return any(overflowing(c) for c in v)
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
-        return False
-    try:
-        x = abs(float(v))
-    except OverflowError:
-        return False
-    return 1e150 < x < math.inf
-
-
 def expect_world_error(fn: Any, *args: Any) -> World | None:
     """Call a loader: a World, or None when it raised WorldError; anything else fails."""
     try:
@@ -221,7 +200,6 @@ def accepted(w: World) -> None:
 @FUZZ
 @given(v=json_like)
 def test_from_dict_arbitrary_values(v: Any) -> None:
-    assume(not overflowing(v))
     w = expect_world_error(World.from_dict, v)
     if w is not None:
         accepted(w)
@@ -230,7 +208,6 @@ def test_from_dict_arbitrary_values(v: Any) -> None:
 @FUZZ
 @given(d=mutated_world())
 def test_from_dict_mutated_predefined_worlds(d: Any) -> None:
-    assume(not overflowing(d))
     w = expect_world_error(World.from_dict, d)
     if w is not None:
         accepted(w)
@@ -244,7 +221,6 @@ def test_from_dict_mutated_predefined_worlds(d: Any) -> None:
     )
 )
 def test_from_dict_right_format_arbitrary_fields(fields: dict[str, Any]) -> None:
-    assume(not overflowing(fields))
     w = expect_world_error(World.from_dict, fields)
     if w is not None:
         accepted(w)
@@ -264,7 +240,6 @@ def world_file(draw: Any) -> tuple[str, bytes]:
     perhaps cut, spliced with junk, or raw bytes."""
     suffix = draw(st.sampled_from([".json", ".json", ".toml", ".JSON", ""]))
     d = draw(mutated_world() | st.sampled_from(PREDEFINED) | json_like)
-    assume(not overflowing(d))
     try:
         body = json.dumps(d, allow_nan=True)
     except (TypeError, ValueError, RecursionError):
@@ -325,10 +300,6 @@ def command_line(draw: Any) -> str:
     return line
 
 
-def too_long_for_thesis1979(cmd: repl.Command, mode: str) -> bool:
-    return mode == "thesis1979" and cmd.verb in ("TURN", "TURND") and not abs(cmd.args[0]) <= THESIS_TURN_MAX
-
-
 any_line = st.text(max_size=40) | command_line()
 
 
@@ -358,8 +329,6 @@ def test_session_execute_never_raises(world: int, mode: str, script: list[str]) 
             cmd: repl.Command | None = repl.parse(line)
         except CommandError:
             cmd = None
-        if cmd is not None and too_long_for_thesis1979(cmd, mode):
-            continue
         before = s.tabletop.fingerprint()
         source = s.tabletop.world.name
         out = s.execute(line)
@@ -453,24 +422,9 @@ def mutated_transcript(draw: Any) -> str:
 
 
 
-def _bounded_for_thesis1979(text: str) -> bool:
-    o = repl.transcript_options(text)
-    if o["mode"] != "thesis1979":
-        return True
-    for line in repl.script_lines(text):
-        try:
-            cmd = repl.parse(line)
-        except CommandError:
-            continue
-        if too_long_for_thesis1979(cmd, o["mode"]):
-            return False
-    return True
-
-
 @FUZZ
 @given(text=mutated_transcript())
 def test_mutated_transcript_replays_or_raises_named_error(text: str) -> None:
-    assume(_bounded_for_thesis1979(text))
     try:
         out = repl.replay(text)
     except Exception as e:  # noqa: BLE001 - the point is which exceptions escape
@@ -493,7 +447,6 @@ HEADER_VALUES = {
 @given(s=session_script(), key=st.sampled_from(list(HEADER_VALUES)), data=st.data())
 def test_mutated_transcript_header_replays_or_raises_named_error(s: Any, key: str, data: Any) -> None:
     world, mode, eps, cmds = s
-    assume(mode != "thesis1979")
     text = repl.transcript(world, cmds[:3], mode=mode, epsilon=eps)
     value = data.draw(HEADER_VALUES[key])
     lines = text.split("\n")
@@ -562,10 +515,10 @@ def test_turn_pi_over_tiny_is_a_command_error() -> None:
         repl.parse("(TURN PI/1e-320)")
 
 
-@pytest.mark.xfail(strict=False, reason="found by fuzzing: thesis1979 turns take time proportional to the angle, so (TURN 1e300) never returns")
 def test_thesis1979_huge_turn_terminates() -> None:
-    # turn(1e6) takes about 12 s (the other modes answer at once); turn(1e300) never returns.
-    code = "import utak; t = utak.Tabletop(7, mode='thesis1979'); t.hold(); print(t.turn(1e6).response)"
+    # Found by fuzzing: turn(1e6) took about 12 s (the other modes answer at once) and
+    # turn(1e300) never returned; a turn of more than a revolution now costs one revolution.
+    code = "import utak; t = utak.Tabletop(7, mode='thesis1979'); t.hold(); print(t.turn(1e6).response, t.turn(1e300).response)"
     try:
         r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=4, env={**os.environ})
     except subprocess.TimeoutExpired:
@@ -588,8 +541,8 @@ def test_transcript_with_utak_in_column_0_replays() -> None:
     assert repl.replay(text) == text
 
 
-@pytest.mark.xfail(strict=False, reason="found by fuzzing: a verge with coordinates like 1e300 panics in the core (PanicException, a BaseException)")
 def test_huge_coordinates_are_a_world_error() -> None:
+    # Found by fuzzing: a verge with coordinates like 1e300 panicked in the core (PanicException).
     d = copy_json(PREDEFINED[0])
     d["verge"] = [[0, 1e300], [1e9, 0], [0, 0]]
     try:
@@ -601,8 +554,9 @@ def test_huge_coordinates_are_a_world_error() -> None:
     pytest.fail("accepted")
 
 
-@pytest.mark.xfail(strict=False, reason="found by fuzzing: after a turn by 1e17 radians, turns rotate the held object by another angle than answered")
 def test_turn_after_a_huge_turn_is_exact() -> None:
+    # Found by fuzzing: after a turn by 1e17 radians, turns rotated the held object by another
+    # angle than answered (its angle was kept unreduced).
     import numpy as np
 
     t = utak.Tabletop(7)

@@ -71,11 +71,6 @@ def test_plan_covers_every_mode_and_source() -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=False,
-    reason="found by the soak: Utak enters objects in the focus mode (slides ending on a vertex; epsilon "
-    "below the finest focus cell) and in the exact mode with min_gap 0 (BENCHMARKS.md, Soak run)",
-)
 def test_soak_full() -> None:
     s = soak.soak(FULL, seed=0, jobs=os.cpu_count() or 1)
     _assert_clean(s, FULL)

@@ -183,11 +183,6 @@ impl PyTabletop {
                 "mode {mode:?} is not one of 'digital', 'thesis1979', 'exact', 'focus'"
             ))
         })?;
-        if focus_levels > 30 {
-            return Err(PyValueError::new_err(format!(
-                "focus_levels {focus_levels} must be at most 30"
-            )));
-        }
         tabletop_budget(size)?;
         let spec = world_spec(size, verge, objects, utak, heading)
             .map_err(|e| PyValueError::new_err(e.to_string()))?;
@@ -202,7 +197,7 @@ impl PyTabletop {
             .map(|inner| PyTabletop { inner })
             .map_err(|e| match (&e.object, e.field.as_str()) {
                 // The options are the Tabletop's arguments, not fields of the world.
-                (None, f @ ("epsilon" | "min_gap")) => {
+                (None, f @ ("epsilon" | "min_gap" | "focus_levels")) => {
                     PyValueError::new_err(format!("Tabletop argument {f}: {}", e.message))
                 }
                 _ => err(e),

@@ -4,7 +4,7 @@
 //! (`OK`, `HIT!`, `NIL`); a refused action changes nothing.
 
 use crate::digital::digitize;
-use crate::geom::{direction, P2, TOL};
+use crate::geom::{direction, reduce_angle, P2, TOL};
 use crate::sweep::Ignore;
 use crate::tabletop::{Action, ActionResult, Mode, Response, Tabletop, EMPTY, VERGE};
 
@@ -77,6 +77,7 @@ impl Tabletop {
         let dist = d.abs();
         let contact = self.point_contact(self.utak, u, dist, EMPTY);
         let (a, response) = halted(dist, contact, self.cfg.epsilon);
+        let (a, response) = self.sound_point_halt(self.utak, u, a, response);
         self.utak = self.utak + u * a;
         Ok(ActionResult { action: Action::Slide, intended: d, achieved: a.copysign(d), direction: dir, response, object: None })
     }
@@ -181,6 +182,9 @@ impl Tabletop {
         let u = direction(dir) * d.signum();
         let dist = d.abs();
         let (a, response) = halted(dist, self.sum_translate_contact(k, u, dist), self.cfg.epsilon);
+        // (A shorter push keeps the object free: it meets no occupied square's interior before
+        // its contact.)
+        let (a, response) = self.sound_point_halt(self.utak, u, a, response);
         if a > 0.0 {
             let v = u * a;
             self.utak = self.utak + v;
@@ -200,11 +204,12 @@ impl Tabletop {
         };
         let pivot = self.utak;
         let cw = phi >= 0.0;
-        let (a, response) = self.sum_turn_halt(k, phi.abs(), cw);
+        let (a, rotation, response) = self.sum_turn(k, phi.abs(), cw);
         if a > 0.0 {
-            let signed = if cw { a } else { -a };
+            let signed = if cw { rotation } else { -rotation };
             self.bodies[k].turn_about(pivot, signed);
-            self.heading = (self.heading + signed).rem_euclid(std::f64::consts::TAU);
+            // Reduced first, so a turn by 1e17 leaves the heading as precise as any other.
+            self.heading = (reduce_angle(self.heading) + reduce_angle(signed)).rem_euclid(std::f64::consts::TAU);
             self.redraw(k);
         }
         Ok(ActionResult {
@@ -238,6 +243,14 @@ impl Tabletop {
 
     /// Where a turn of the sum object by `amount >= 0` about Utak halts, in the mode's way.
     pub(crate) fn sum_turn_halt(&self, k: usize, amount: f64, cw: bool) -> (f64, Response) {
+        let (a, _, response) = self.sum_turn(k, amount, cw);
+        (a, response)
+    }
+
+    /// As [`Tabletop::sum_turn_halt`], with the rotation that puts the object there between
+    /// the achieved angle and the response: the achieved angle itself, but in the `thesis1979`
+    /// mode after whole revolutions the same position reduced by them.
+    fn sum_turn(&self, k: usize, amount: f64, cw: bool) -> (f64, f64, Response) {
         let pivot = self.utak;
         if self.cfg.mode == Mode::Thesis1979 {
             return self.thesis1979_turn(k, pivot, amount, cw);
@@ -249,12 +262,22 @@ impl Tabletop {
             self.body_rotate_digital(k, pivot, amount, cw, ign)
         };
         let r_max = self.bodies[k].current().iter().map(|&v| (v - pivot).norm()).fold(0.0, f64::max);
-        halted(amount, contact.filter(|&c| c <= amount), self.cfg.epsilon / r_max.max(1e-12))
+        let (a, response) = halted(amount, contact.filter(|&c| c <= amount), self.cfg.epsilon / r_max.max(1e-12));
+        (a, a, response)
     }
 
     /// The turn the thesis implemented (III.1.1, "the second method"): test positions every
     /// 10 degrees for obstructing squares, then bisect the last step to within 2 degrees.
-    fn thesis1979_turn(&self, k: usize, pivot: P2, phi: f64, cw: bool) -> (f64, Response) {
+    ///
+    /// 10 degrees divide a revolution, so the test positions repeat after 36 steps: a turn of
+    /// more than a revolution tests the first revolution's steps (which decide every whole
+    /// step after them) and then only its last, partial step, reduced by the whole
+    /// revolutions. That is the outcome stepping through the whole angle gives (in exact
+    /// arithmetic), at the cost of one revolution, so `turn(1e300)` answers at once. It answers
+    /// `(achieved, rotation, response)`: after whole revolutions a halt inside the last step is
+    /// achieved `phi - (unachieved part)`, rounded as floats round (to `phi` itself when `phi`
+    /// is huge), while the object is put exactly where the test found it free.
+    fn thesis1979_turn(&self, k: usize, pivot: P2, phi: f64, cw: bool) -> (f64, f64, Response) {
         let step = 10f64.to_radians();
         let tol = 2f64.to_radians();
         let code = k as u16 + 2;
@@ -268,24 +291,44 @@ impl Tabletop {
             // Squares off the TABLE are verge.
             hit || poly.iter().any(|p| p.x < 0.0 || p.y < 0.0 || p.x > self.w as f64 || p.y > self.h as f64)
         };
-        let mut good = 0.0;
-        while good < phi {
-            let next = (good + step).min(phi);
-            if collides(next) {
-                let mut bad = next;
-                while bad - good > tol {
-                    let mid = 0.5 * (good + bad);
-                    if collides(mid) {
-                        bad = mid;
-                    } else {
-                        good = mid;
+        // Steps from the free position `good` up to `to`; where one is obstructed, the last
+        // free position after bisecting it.
+        let steps = |mut good: f64, to: f64| {
+            while good < to {
+                let next = (good + step).min(to);
+                if collides(next) {
+                    let mut bad = next;
+                    while bad - good > tol {
+                        let mid = 0.5 * (good + bad);
+                        if collides(mid) {
+                            bad = mid;
+                        } else {
+                            good = mid;
+                        }
                     }
+                    return Some(good);
                 }
-                return (good, Response::Hit);
+                good = next;
             }
-            good = next;
+            None
+        };
+        let tau = std::f64::consts::TAU;
+        if phi <= tau {
+            return match steps(0.0, phi) {
+                Some(good) => (good, good, Response::Hit),
+                None => (phi, phi, Response::Ok),
+            };
         }
-        (phi, Response::Ok)
+        if let Some(good) = steps(0.0, tau) {
+            return (good, good, Response::Hit);
+        }
+        // Every whole step is free; the last step runs from the last whole step to `phi`.
+        let r = reduce_angle(phi).rem_euclid(tau);
+        let whole = ((r / step).floor() * step).min(r);
+        match steps(whole, r) {
+            Some(good) => (phi - (r - good), good, Response::Hit),
+            None => (phi, r, Response::Ok),
+        }
     }
 
     /// The focus method (cure 2 of III.3) for Utak's point: find the contact on the TABLE,
@@ -294,9 +337,16 @@ impl Tabletop {
     /// contact moves forward monotonically and converges to the Cartesian one; a gap
     /// narrower than the last cells stops Utak.
     ///
-    /// Utak's own cell never counts, at every level (as his own square on the TABLE). When
-    /// it is occupied, the next level looks again inside it, so a shape sharing his square is
-    /// found there; elsewhere a level only searches on from the previous level's contact.
+    /// Utak's own cell never counts as a cell, at every level (as his own square on the
+    /// TABLE). When it is occupied, the next level looks again inside it, so a shape sharing
+    /// his square is found there; elsewhere a level only searches on from the previous level's
+    /// contact. When his own cell of the last level (with `focus_levels = 0`, his square) is
+    /// occupied, there is no finer level to look in it: there the contact is the Cartesian
+    /// one of his point with the shapes ([`crate::contact::point_ring`]), so he never enters a
+    /// shape inside his own cell, however small `epsilon` is.
+    ///
+    /// A contact within [`TOL`] beyond `d` counts, answered as `d` (a slide ending exactly
+    /// on a cell's corner computes its contact there a rounding beyond its end).
     pub fn focus_contact(&self, p: P2, u: P2, d: f64, skip: Option<usize>) -> Option<f64> {
         let own_exit = |cell: f64| {
             let (i, j) = ((p.x / cell).floor(), (p.y / cell).floor());
@@ -329,11 +379,17 @@ impl Tabletop {
                 return None;
             }
         }
-        contact
+        if own_occupied {
+            let reach = own_exit(0.5f64.powi(self.cfg.focus_levels as i32)).min(d);
+            if let Some(t) = self.point_contact_rings(p, u, reach, skip) {
+                contact = Some(contact.map_or(t, |c| c.min(t)));
+            }
+        }
+        contact.filter(|&t| t <= d + TOL).map(|t| t.min(d))
     }
 
     /// One level of the focus method: the first contact along the ray within `[from, to]`
-    /// with the closed cells of side `2^-level` that the shapes (other than `skip`) meet,
+    /// (`TOL` beyond `to` counting) with the closed cells of side `2^-level` that the shapes (other than `skip`) meet,
     /// Utak's own cell excepted, scanning 16x16-cell windows; and whether his own cell is
     /// occupied (when the scan starts at his position).
     fn focus_scan(&self, p: P2, u: P2, level: u32, from: f64, to: f64, skip: Option<usize>) -> (Option<f64>, bool) {
@@ -367,7 +423,10 @@ impl Tabletop {
                     stamp(tri);
                 }
             }
-            let lp = to_win(q);
+            // Contacts are measured from Utak's start, not from p(t0): a cell the path only
+            // touches at p(t0) (the previous level's contact on a cell's corner) is a contact;
+            // only at the start itself is a touch while moving away none.
+            let lp = to_win(p);
             let mut best = f64::INFINITY;
             for j in 0..WIN {
                 for i in 0..WIN {
@@ -384,11 +443,10 @@ impl Tabletop {
                     }
                 }
             }
-            if best <= reach {
-                let t = t0 + best;
-                return ((t <= to).then_some(t), own_occupied);
+            if best <= t0 + reach {
+                return ((best <= to + TOL).then_some(best), own_occupied);
             }
-            if t0 + reach >= to {
+            if t0 + reach >= to + TOL {
                 return (None, own_occupied);
             }
             t0 += reach;
@@ -565,17 +623,13 @@ impl Tabletop {
     pub(crate) fn utak_fault(&self) -> Result<(), String> {
         let p = self.utak;
         if !self.cfg.mode.is_cartesian() {
-            for (i, j) in self.closed_squares_at(p) {
-                let c = self.code(i, j);
-                let overlay = c >= 2 && self.bodies[(c - 2) as usize].movable;
-                if c != EMPTY && !overlay {
-                    return Err(format!(
-                        "field utak.position: ({}, {}) is in or on square ({i}, {j}) of {}",
-                        p.x,
-                        p.y,
-                        self.code_name(c)
-                    ));
-                }
+            if let Some((i, j, c)) = self.digital_footing_fault(p) {
+                return Err(format!(
+                    "field utak.position: ({}, {}) is in or on square ({i}, {j}) of {}",
+                    p.x,
+                    p.y,
+                    self.code_name(c)
+                ));
             }
             return Ok(());
         }
@@ -585,6 +639,45 @@ impl Tabletop {
             }
         }
         Ok(())
+    }
+}
+
+impl Tabletop {
+    /// In the digital modes, the first occupied square (and its owner code) in or on whose
+    /// closed area, grown by [`TOL`], Utak at `p` would lie, but a movable object's (the
+    /// overlay case): where a world file may not put him.
+    pub(crate) fn digital_footing_fault(&self, p: P2) -> Option<(i64, i64, u16)> {
+        self.closed_squares_at(p).into_iter().find_map(|(i, j)| {
+            let c = self.code(i, j);
+            let overlay = c >= 2 && self.bodies[(c - 2) as usize].movable;
+            (c != EMPTY && !overlay).then_some((i, j, c))
+        })
+    }
+
+    /// A halt of Utak's point (moving from `p` along unit `u`, `a` of the way, answered
+    /// `response`) made sound in the digital modes: where `p + a u` lies within [`TOL`] of an
+    /// occupied square (`digital_footing_fault`), a position the contact's exact closed squares
+    /// allow but no world file may give him (at grazing incidence the back-off `epsilon` along
+    /// the motion is less than `TOL` across a square's side, and so is a tiny `epsilon`, or a
+    /// full motion ending a hair short of a square), he backs off further, by
+    /// `max(epsilon, TOL)`, then twice that, and so on, to the first position the load rule
+    /// accepts (at worst his start), and the motion answers `HIT!`. Every other halt is the
+    /// SPEC's number, unchanged.
+    pub(crate) fn sound_point_halt(&self, p: P2, u: P2, a: f64, response: Response) -> (f64, Response) {
+        if self.cfg.mode.is_cartesian() || a <= 0.0 || self.digital_footing_fault(p + u * a).is_none() {
+            return (a, response);
+        }
+        let mut back = self.cfg.epsilon.max(TOL);
+        loop {
+            let b = a - back;
+            if b <= 0.0 {
+                return (0.0, Response::Hit);
+            }
+            if self.digital_footing_fault(p + u * b).is_none() {
+                return (b, Response::Hit);
+            }
+            back *= 2.0;
+        }
     }
 }
 

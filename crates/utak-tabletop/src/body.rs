@@ -66,7 +66,8 @@ impl Body {
         &self.current
     }
 
-    /// Total clockwise rotation from the base, radians.
+    /// Clockwise rotation from the base, radians, kept within `[-2 pi, 2 pi]` by turns (a
+    /// restored pose keeps the angle it was given until the next turn).
     pub fn theta(&self) -> f64 {
         self.theta
     }
@@ -103,10 +104,14 @@ impl Body {
         self.refresh();
     }
 
-    /// Turn clockwise by `psi` about `pivot`.
+    /// Turn clockwise by `psi` about `pivot`. The rotation from the base stays reduced to at
+    /// most a revolution ([`crate::geom::reduce_angle`]), so however far the object has turned
+    /// its angle keeps its precision (an unreduced `1e17` has an ulp of 16 radians).
     pub fn turn_about(&mut self, pivot: P2, psi: f64) {
+        use crate::geom::reduce_angle;
+        let psi = reduce_angle(psi);
         let moved_centre = pivot + (self.centre + self.offset - pivot).rotated_cw(psi);
-        self.set_pose(self.theta + psi, moved_centre - self.centre);
+        self.set_pose(reduce_angle(reduce_angle(self.theta) + psi), moved_centre - self.centre);
     }
 
     /// The current polygon if it were turned by `psi` about `pivot` (for sampling turns).

@@ -624,7 +624,8 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(2000))]
+        // A fixed seed, as everywhere in the tests: the same 2000 cases every run.
+        #![proptest_config(ProptestConfig { cases: 2000, rng_seed: proptest::test_runner::RngSeed::Fixed(1979), ..ProptestConfig::default() })]
 
         // Simple rings on a grid of quarter units (vertices and edges on grid lines), some
         // vertices nudged to reach half or twice TOL past a grid line, partly off the TABLE.

@@ -92,6 +92,27 @@ impl Neg for P2 {
     }
 }
 
+/// An angle of more than a full revolution reduced to `[-pi, pi]`, the same rotation to
+/// within an ulp of `pi`; angles of at most a revolution (`|x| <= 2 pi`) are returned as they
+/// are, so the poses of ordinary sessions keep their bits. The reduction is the one `sin` and
+/// `cos` make (by the true `pi`, exact for every float), not `x % TAU`: `f64::consts::TAU`
+/// misses `2 pi` by 2.4e-16, which after `1e17 / 2 pi` revolutions is 4 radians.
+///
+/// ```
+/// use utak_tabletop::geom::reduce_angle;
+/// assert_eq!(reduce_angle(-0.3), -0.3);
+/// let r = reduce_angle(1e17);
+/// assert!(r.abs() <= std::f64::consts::PI);
+/// assert!((r.sin() - 1e17f64.sin()).abs() < 1e-15 && (r.cos() - 1e17f64.cos()).abs() < 1e-15);
+/// ```
+pub fn reduce_angle(x: f64) -> f64 {
+    if x.is_nan() || x.abs() <= std::f64::consts::TAU {
+        return x;
+    }
+    let (s, c) = x.sin_cos();
+    s.atan2(c)
+}
+
 /// The unit vector of compass direction `t` (radians clockwise from north).
 ///
 /// Components within `1e-15` of 0 or 1 are snapped, and the diagonals made exact, so that

@@ -30,6 +30,13 @@ impl SplitMix {
 /// A `size x size` room with `count` objects (every fourth an L, the rest rectangles; every
 /// other one movable) placed without sharing squares, and Utak on a free square in the
 /// middle with a movable L (the first object, "held") adjacent to his east, ready to grasp.
+/// The middle is the integer `size / 2` (so an odd size puts him in the centre of square
+/// `(size / 2, size / 2)`, as an even one does, not on a corner of the L); every `size` of at
+/// least 10 gives a valid world (the L needs that room between Utak and the verge).
+///
+/// # Panics
+///
+/// When `size < 10`.
 ///
 /// ```
 /// let w = utak_tabletop::scenes::cluttered(256, 30, 7);
@@ -38,10 +45,13 @@ impl SplitMix {
 /// assert_eq!(t.hold(utak_tabletop::Grasp::Any).unwrap().response, utak_tabletop::Response::Ok);
 /// ```
 pub fn cluttered(size: usize, count: usize, seed: u64) -> WorldSpec {
+    assert!(size >= 10, "scenes::cluttered: size {size} leaves no room for the L (at least 10)");
     let mut rng = SplitMix(seed);
-    let mut w = WorldSpec::room(size, size, P2::new(size as f64 / 2.0 + 0.5, size as f64 / 2.0 + 0.5));
+    // Integer division: even sizes as ever, odd ones on a square's centre as well.
+    let mid = (size / 2) as f64;
+    let mut w = WorldSpec::room(size, size, P2::new(mid + 0.5, mid + 0.5));
     let mut taken: Vec<[f64; 4]> = vec![];
-    let (cx, cy) = (size as f64 / 2.0, size as f64 / 2.0);
+    let (cx, cy) = (mid, mid);
     taken.push([cx - 6.0, cy - 6.0, cx + 7.0, cy + 7.0]);
     let l = [(1.0, 0.0), (4.0, 0.0), (4.0, 1.0), (2.0, 1.0), (2.0, 3.0), (1.0, 3.0)];
     w.objects.push(ObjectSpec {

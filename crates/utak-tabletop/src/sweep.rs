@@ -195,6 +195,12 @@ impl Tabletop {
     /// Cartesian obstacles, within `d`. Toward a shape Utak starts closer to than the radius,
     /// the radius shrinks to his distance from that shape (the whole shape, not one of its
     /// triangles), so he can always move away or along it.
+    ///
+    /// A radius of at most [`TOL`] (`min_gap = 0`, or a start on a shape) is a point: its
+    /// contact with that shape is [`contact::point_ring`]'s with the shape's whole ring (the
+    /// closed shape; from its boundary, entering it), since a point can pass between the open
+    /// interiors of the triangles a shape is cut into (through a vertex, along a diagonal).
+    /// Contacts within `TOL` beyond `d` count, answered as `d`.
     pub(crate) fn point_contact_exact(&self, p: P2, u: P2, d: f64, skip: Option<usize>) -> Option<f64> {
         let r = 0.5 * self.cfg.min_gap;
         let b = Aabb::of(&[p, p + u * d]).inflated(r + TOL);
@@ -209,13 +215,47 @@ impl Tabletop {
             }
         }
         let mut best = f64::INFINITY;
-        for (g, piece) in &pieces {
-            let rr = radius.iter().find(|(h, _)| h == g).map_or(r, |&(_, rr)| rr);
-            if let Some(t) = contact::disk_translate(p, u, rr, piece) {
-                best = best.min(t);
+        for &(g, rr) in &radius {
+            if rr <= TOL {
+                if let Some(t) = self.ring_contact(g, p, u, d) {
+                    best = best.min(t);
+                }
             }
         }
-        (best <= d).then_some(best)
+        for (g, piece) in &pieces {
+            let rr = radius.iter().find(|(h, _)| h == g).map_or(r, |&(_, rr)| rr);
+            if rr > TOL {
+                if let Some(t) = contact::disk_translate(p, u, rr, piece) {
+                    best = best.min(t);
+                }
+            }
+        }
+        (best <= d + TOL).then_some(best.min(d))
+    }
+
+    /// The point contact ([`contact::point_ring`]) of a path from `p` along unit `u`, within
+    /// `d`, with shape `g`: object `g`, or the outside of the verge for `g = bodies.len()`.
+    pub(crate) fn ring_contact(&self, g: usize, p: P2, u: P2, d: f64) -> Option<f64> {
+        match self.bodies.get(g) {
+            Some(b) => contact::point_ring(p, u, d, b.current(), false),
+            None => contact::point_ring(p, u, d, &self.verge, true),
+        }
+    }
+
+    /// The point contact of a path from `p` along unit `u`, within `d`, with every Cartesian
+    /// obstacle (objects other than `skip`, the outside of the verge): the first moment it
+    /// meets a closed shape, from a shape's boundary the first it enters it.
+    pub(crate) fn point_contact_rings(&self, p: P2, u: P2, d: f64, skip: Option<usize>) -> Option<f64> {
+        let b = Aabb::of(&[p, p + u * d]).inflated(2.0 * TOL);
+        let mut best = self.ring_contact(self.bodies.len(), p, u, d);
+        for (m, body) in self.bodies.iter().enumerate() {
+            if Some(m) != skip && body.aabb().meets(b) {
+                if let Some(t) = self.ring_contact(m, p, u, d) {
+                    best = Some(best.map_or(t, |s: f64| s.min(t)));
+                }
+            }
+        }
+        best
     }
 
     /// The Cartesian obstacle pieces whose box meets `b`, with their boxes: gathered once per
@@ -257,5 +297,124 @@ impl Tabletop {
                 }
             }
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::geom::{direction, P2};
+    use crate::world::{ObjectSpec, WorldSpec};
+    use crate::{Config, Mode, Response, Tabletop};
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+
+    fn block(x0: f64, y0: f64, x1: f64, y1: f64) -> ObjectSpec {
+        ObjectSpec {
+            name: format!("b{x0}"),
+            colour: 'A',
+            movable: false,
+            polygon: vec![P2::new(x0, y0), P2::new(x1, y0), P2::new(x1, y1), P2::new(x0, y1)],
+        }
+    }
+
+    fn world(objects: Vec<ObjectSpec>, utak: P2, cfg: Config) -> Tabletop {
+        let mut w = WorldSpec::room(20, 20, utak);
+        w.objects = objects;
+        Tabletop::new(&w, cfg).unwrap()
+    }
+
+    fn exact(min_gap: f64) -> Config {
+        Config { mode: Mode::Exact, min_gap, ..Config::default() }
+    }
+
+    /// `min_gap = 0`: a slide through the verge's corner exactly (the frame's triangles meet
+    /// along the diagonal from that corner) is stopped at the corner, on the TABLE.
+    #[test]
+    fn exact_point_stops_at_the_verge_corner() {
+        let mut t = world(vec![], P2::new(10.5, 10.5), exact(0.0));
+        let r = t.slide(30.0, 5.0 * FRAC_PI_4).unwrap();
+        assert_eq!(r.response, Response::Hit, "{r:?}");
+        assert!((r.achieved - (10.0 * std::f64::consts::SQRT_2 - 0.01)).abs() < 1e-9, "{r:?}");
+        t.check_invariants().unwrap();
+    }
+
+    /// `min_gap = 0`: a slide onto a corner along a side's line finds the corner; from the
+    /// corner (and from any point of a side) the point contact enters the square at once along
+    /// the triangulation's diagonal, and moving along a side or away is free.
+    #[test]
+    fn exact_point_contacts_at_a_corner() {
+        let sq = block(10.0, 10.0, 14.0, 14.0);
+        let mut t = world(vec![sq], P2::new(10.0, 5.0), exact(0.0));
+        let r = t.slide(5.0, 0.0).unwrap();
+        assert_eq!((r.response, r.achieved), (Response::Hit, 5.0 - 0.01));
+        for min_gap in [0.0, 0.02] {
+            let t = world(vec![block(10.0, 10.0, 14.0, 14.0)], P2::new(3.5, 3.5), exact(min_gap));
+            let c = P2::new(10.0, 10.0);
+            let at = |p: P2, dir: f64, d: f64| t.point_contact_exact(p, direction(dir), d, None);
+            assert_eq!(at(c, FRAC_PI_4, 3.0), Some(0.0), "min_gap {min_gap}: NE from the corner, into the square");
+            assert_eq!(at(c, 0.3, 3.0), Some(0.0), "min_gap {min_gap}: into the square");
+            assert_eq!(at(c, FRAC_PI_2, 3.0), None, "min_gap {min_gap}: along the south side");
+            assert_eq!(at(c, 0.0, 3.0), None, "min_gap {min_gap}: along the west side");
+            assert_eq!(at(c, 5.0 * FRAC_PI_4, 3.0), None, "min_gap {min_gap}: away");
+            let s = P2::new(12.0, 10.0);
+            assert_eq!(at(s, 0.0, 3.0), Some(0.0), "min_gap {min_gap}: from the side, in");
+            assert_eq!(at(s, PI, 3.0), None, "min_gap {min_gap}: from the side, away");
+            assert_eq!(at(s, 3.0 * FRAC_PI_2, 3.0), None, "min_gap {min_gap}: along the side, past the corner");
+        }
+    }
+
+    /// An L (reflex vertex at (12, 12)): from its east arm's top side sliding west along it,
+    /// the point reaches the reflex vertex and the path goes on into the L's upright.
+    #[test]
+    fn exact_point_stops_at_a_reflex_vertex() {
+        let l = ObjectSpec {
+            name: "L".into(),
+            colour: 'L',
+            movable: false,
+            polygon: [(10.0, 10.0), (16.0, 10.0), (16.0, 12.0), (12.0, 12.0), (12.0, 16.0), (10.0, 16.0)]
+                .iter()
+                .map(|&(x, y)| P2::new(x, y))
+                .collect(),
+        };
+        let t = world(vec![l], P2::new(3.5, 3.5), exact(0.0));
+        let c = t.point_contact_exact(P2::new(15.0, 12.0), direction(3.0 * FRAC_PI_2), 10.0, None);
+        assert!((c.unwrap() - 3.0).abs() < 1e-12, "{c:?}");
+        // A diagonal through the reflex vertex from outside: the vertex.
+        let c = t.point_contact_exact(P2::new(15.0, 15.0), direction(5.0 * FRAC_PI_4), 10.0, None);
+        assert!((c.unwrap() - 3.0 * std::f64::consts::SQRT_2).abs() < 1e-12, "{c:?}");
+    }
+
+    /// The focus method counts Utak's own last-level cell: a shape inside it (here a block
+    /// whose west side x = 5.996 is inside his 1/128 cell [5.9921875, 6)) stops him at the
+    /// Cartesian contact, and with `focus_levels = 0` inside his own square, the verge too.
+    #[test]
+    fn focus_counts_utaks_own_cell() {
+        let t = world(vec![block(5.996, 3.0, 9.0, 8.0)], P2::new(2.5, 5.5), Config { mode: Mode::Focus, ..Config::default() });
+        let p = P2::new(5.994, 5.3);
+        let c = t.focus_contact(p, direction(FRAC_PI_2), 3.0, None).unwrap();
+        assert!((c - 0.002).abs() < 1e-12, "contact {c}");
+        for levels in [0, 1, 3] {
+            let cfg = Config { mode: Mode::Focus, focus_levels: levels, ..Config::default() };
+            let t = world(vec![block(5.3, 3.0, 9.0, 8.0)], P2::new(2.5, 5.5), cfg);
+            let c = t.focus_contact(P2::new(5.2, 5.5), direction(FRAC_PI_2), 3.0, None).unwrap();
+            assert!(c <= 0.1 + 1e-12, "levels {levels}: contact {c} beyond the block's side");
+            // Westward out of the room: the verge at x = 0.5 lies inside his square (0, 5).
+            let c = t.focus_contact(P2::new(0.7, 5.5), direction(3.0 * FRAC_PI_2), 3.0, None).unwrap();
+            assert!(c <= 0.2 + 1e-12, "levels {levels}: contact {c} beyond the verge");
+        }
+    }
+
+    /// The focus method on a slide ending exactly on a corner (the floats land on (6, 4)):
+    /// the contact is there, so the slide halts before the corner.
+    #[test]
+    fn focus_slide_onto_a_corner_is_a_contact() {
+        for levels in [0, 1, 7] {
+            let cfg = Config { mode: Mode::Focus, focus_levels: levels, ..Config::default() };
+            let mut t = world(vec![block(6.0, 4.0, 14.0, 6.0)], P2::new(4.5, 4.5), cfg);
+            let r = t.slide(1.5811388300841898, 1.892546881191539).unwrap();
+            assert_eq!(r.response, Response::Hit, "levels {levels}: {r:?}");
+            t.slide(3.6, FRAC_PI_4).unwrap();
+            let p = t.utak();
+            assert!(!(p.x > 6.0 && p.x < 14.0 && p.y > 4.0 && p.y < 6.0), "levels {levels}: Utak at {p:?} in the block");
+        }
     }
 }

@@ -58,15 +58,23 @@ impl Mode {
 pub struct Config {
     /// Contact computation.
     pub mode: Mode,
-    /// Back-off distance of every halted motion.
+    /// Back-off distance of every halted motion, in `(0, 1)`. Any such value is sound: a halt
+    /// that would leave Utak within [`crate::geom::TOL`] of an occupied square (at grazing
+    /// incidence, or with `epsilon` below `TOL`) backs off further (see `docs/tabletop.md`).
     pub epsilon: f64,
     /// In the Cartesian modes, a gap narrower than this stops Utak.
     pub min_gap: f64,
     /// The grasp rule of figure III.13 (20 nearest squares empty, object in the ring of 24).
     pub strict_grasp: bool,
-    /// Levels of the focus method (cell size `2^-levels` at the last).
+    /// Levels of the focus method (cell size `2^-levels` at the last), at most
+    /// [`MAX_FOCUS_LEVELS`].
     pub focus_levels: u32,
 }
+
+/// The most levels the focus method may take: its last cells, `2^-30` (9.3e-10), are already
+/// finer than coordinates are meaningful ([`crate::geom::TOL`]); much finer ones outrun the
+/// floats (62 levels overflow the window arithmetic).
+pub const MAX_FOCUS_LEVELS: u32 = 30;
 
 impl Default for Config {
     fn default() -> Self {
@@ -182,6 +190,13 @@ impl Tabletop {
         }
         if !(cfg.min_gap.is_finite() && cfg.min_gap >= 0.0 && cfg.min_gap < 1.0) {
             return Err(WorldError::new(None, "min_gap", format!("{} must be in [0, 1)", cfg.min_gap)));
+        }
+        if cfg.focus_levels > MAX_FOCUS_LEVELS {
+            return Err(WorldError::new(
+                None,
+                "focus_levels",
+                format!("{} must be at most {MAX_FOCUS_LEVELS}", cfg.focus_levels),
+            ));
         }
         let inside_table = |ring: &[P2]| {
             ring.iter().position(|p| !(p.x >= 0.0 && p.x <= w as f64 && p.y >= 0.0 && p.y <= h as f64))

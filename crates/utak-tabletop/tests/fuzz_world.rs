@@ -30,10 +30,6 @@ fn config(cases: u32) -> PtConfig {
     PtConfig { cases, max_global_rejects: 1024 + cases / 2, failure_persistence: None, max_shrink_iters: 2000, rng_seed, ..PtConfig::default() }
 }
 
-/// The thesis1979 mode turns in 10 degree steps, so its time grows with the angle (see
-/// `thesis1979_huge_turn_terminates`): the properties keep its angles below this.
-const THESIS_TURN_MAX: f64 = 1e3;
-
 // ---------------------------------------------------------------------------------------
 // values
 // ---------------------------------------------------------------------------------------
@@ -193,23 +189,10 @@ fn apply(t: &mut Tabletop, a: Act) -> Result<(), TestCaseError> {
     Ok(())
 }
 
-/// Whether a failed invariant is the open fault of the focus mode, or of the exact mode with
-/// a `min_gap` of (nearly) 0: Utak inside an object, outside the verge, even off the TABLE
-/// (see `focus_never_enters_an_object` and `exact_min_gap_0_never_enters_an_object`).
-/// Everything else still counts.
-fn known_fault(t: &Tabletop, e: &str) -> bool {
-    let c = t.config();
-    let open = c.mode == Mode::Focus || (c.mode == Mode::Exact && c.min_gap < 1e-6);
-    let utak_out = ["is inside object", "lies outside the verge", "is not on the"].iter().any(|w| e.contains(w));
-    open && e.starts_with("field utak.position") && utak_out
-}
-
 /// After an action: the invariants, the senses, the display, all without panicking.
 fn look(t: &Tabletop) -> Result<(), TestCaseError> {
     if let Err(e) = t.check_invariants() {
-        if !known_fault(t, &e) {
-            return Err(TestCaseError::fail(format!("invariants: {e}")));
-        }
+        return Err(TestCaseError::fail(format!("invariants: {e}")));
     }
     let _ = t.retina();
     let _ = t.tactile();
@@ -219,26 +202,6 @@ fn look(t: &Tabletop) -> Result<(), TestCaseError> {
     let _ = t.retina_at(i64::MAX, i64::MIN);
     prop_assert!(t.utak().is_finite() && t.heading().is_finite());
     Ok(())
-}
-
-/// Whether a ring of the spec has a finite coordinate so large that products of coordinates
-/// overflow: the polygon check then panics (see `huge_coordinates_are_refused`).
-fn overflowing(s: &WorldSpec) -> bool {
-    let big = |p: &P2| (p.x.is_finite() && p.x.abs() > 1e150) || (p.y.is_finite() && p.y.abs() > 1e150);
-    s.verge.iter().any(big) || s.objects.iter().any(|o| o.polygon.iter().any(big))
-}
-
-/// Turns beyond this many radians leave the object's angle imprecise (see
-/// `turn_after_a_huge_turn_is_exact`): the properties keep below it.
-const TURN_MAX: f64 = 1e12;
-
-fn bounded(a: Act, mode: Mode) -> bool {
-    match a {
-        Act::Turn(phi) if phi.is_finite() => {
-            phi.abs() <= TURN_MAX && (mode != Mode::Thesis1979 || phi.abs() <= THESIS_TURN_MAX)
-        }
-        _ => true,
-    }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -252,7 +215,6 @@ proptest! {
     /// invariants, shows its senses, and the error of a refused one names a field.
     #[test]
     fn new_never_panics_on_random_specs(s in spec(), c in cfg()) {
-        prop_assume!(!overflowing(&s));
         match Tabletop::new(&s, c) {
             Ok(t) => {
                 look(&t)?;
@@ -266,9 +228,9 @@ proptest! {
     }
 }
 
-/// A valid world to mutate: a cluttered room (even size: see `cluttered_odd_size_is_a_valid_world`).
+/// A valid world to mutate: a cluttered room (any size it takes, odd ones too).
 fn valid_spec() -> impl Strategy<Value = WorldSpec> {
-    (6usize..24, 0usize..10, any::<u64>()).prop_map(|(half, count, seed)| scenes::cluttered(2 * half + 8, count, seed))
+    (10usize..56, 0usize..10, any::<u64>()).prop_map(|(size, count, seed)| scenes::cluttered(size, count, seed))
 }
 
 /// One mutation of a spec, by path.
@@ -390,13 +352,8 @@ proptest! {
         for x in &ms {
             mutate(&mut m, x);
         }
-        prop_assume!(!overflowing(&m));
-        let tiny = c.epsilon < 1e-7; // see tiny_epsilon_keeps_utak_off_occupied_squares
         if let Ok(mut t) = Tabletop::new(&m, c) {
             look(&t)?;
-            if tiny {
-                return Ok(());
-            }
             // An accepted world can be acted in.
             for a in [Act::Hold(Grasp::Any), Act::Pushto(1.0, 1.0), Act::Turn(0.3), Act::Letgo, Act::Slide(2.0, 4.0)] {
                 apply(&mut t, a)?;
@@ -418,9 +375,7 @@ proptest! {
     #[test]
     fn random_actions_never_panic(
         s in valid_spec(),
-        // (epsilon from 1e-7: smaller ones are accepted but let Utak halt on an occupied
-        // square's boundary, see `tiny_epsilon_keeps_utak_off_occupied_squares`.)
-        c in cfg().prop_filter("a valid configuration", |c| c.epsilon.is_finite() && c.epsilon >= 1e-7 && c.epsilon < 1.0
+        c in cfg().prop_filter("a valid configuration", |c| c.epsilon.is_finite() && c.epsilon > 0.0 && c.epsilon < 1.0
             && c.min_gap.is_finite() && (0.0..1.0).contains(&c.min_gap)),
         acts in prop::collection::vec(act(), 1..40),
     ) {
@@ -430,9 +385,6 @@ proptest! {
             let _ = t.hold(Grasp::Any);
         }
         for a in acts {
-            if !bounded(a, c.mode) {
-                continue;
-            }
             apply(&mut t, a)?;
             look(&t)?;
         }
@@ -461,25 +413,32 @@ proptest! {
 }
 
 // ---------------------------------------------------------------------------------------
-// faults found by fuzzing and not yet fixed: minimal reproducers
+// faults found by fuzzing: minimal reproducers (`#[ignore]`d while not yet fixed)
 // ---------------------------------------------------------------------------------------
 
-/// `thesis1979` turns step 10 degrees at a time over the whole angle: `turn(1e5)` takes
-/// seconds, `turn(1e7)` minutes, `turn(1e300)` never returns. Every other mode answers at once.
+/// `thesis1979` turns stepped 10 degrees at a time over the whole angle: `turn(1e5)` took
+/// seconds, `turn(1e7)` minutes, `turn(1e300)` never returned. (Found by fuzzing; fixed: a
+/// turn of more than a revolution steps through the first revolution and the last step.)
 #[test]
-#[ignore = "fault found by fuzzing: thesis1979 turn time grows with the angle"]
 fn thesis1979_huge_turn_terminates() {
     let mut t = Tabletop::new(&scenes::cluttered(32, 1, 0), Config { mode: Mode::Thesis1979, ..Config::default() }).unwrap();
     assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok);
     let start = std::time::Instant::now();
     let _ = t.turn(1e5);
     assert!(start.elapsed().as_secs_f64() < 0.2, "turn(1e5) took {:?}", start.elapsed());
+    for phi in [1e300, -1e300, f64::MAX, 1e17 + 0.5, -7e6] {
+        let start = std::time::Instant::now();
+        let r = t.turn(phi).unwrap();
+        assert!(start.elapsed().as_secs_f64() < 0.2, "turn({phi}) took {:?}", start.elapsed());
+        assert!(r.achieved.abs() <= phi.abs() && r.achieved * phi >= 0.0, "{r:?}");
+        t.check_invariants().unwrap();
+    }
 }
 
-/// `scenes::cluttered` with an odd size puts Utak on the integer point `size / 2`, on a corner
-/// of the L it places east of him, so the world it returns is refused.
+/// `scenes::cluttered` with an odd size put Utak on the integer point `size / 2`, on a corner
+/// of the L it places east of him, so the world it returned was refused. (Found by fuzzing;
+/// fixed: the middle is the integer `size / 2`.)
 #[test]
-#[ignore = "fault found by fuzzing: scenes::cluttered(odd size) is not a valid world"]
 fn cluttered_odd_size_is_a_valid_world() {
     for size in [21, 33, 65] {
         let w = scenes::cluttered(size, 5, 1);
@@ -505,11 +464,12 @@ fn restore_refuses_impossible_poses() {
     assert!(t.restore(P2::new(3.5, 3.5), 0.0, None, &[(f64::NAN, P2::new(0.0, 0.0)), (0.0, P2::new(0.0, 0.0))]).is_err(), "NaN theta");
 }
 
-/// In the exact mode with `min_gap = 0` a slide through a vertex exactly finds no contact:
-/// Utak slides through the verge's corner off the TABLE, or onto a square's corner (no contact
-/// at the end of the slide) and then straight into the square.
+/// In the exact mode with `min_gap = 0` a slide through a vertex exactly found no contact:
+/// Utak slid through the verge's corner off the TABLE, or onto a square's corner (no contact
+/// at the end of the slide) and then straight into the square. (Found by the soak; fixed: a
+/// point's contact with a shape is taken with its whole ring, `contact::point_ring`, not with
+/// the open interiors of its triangles.)
 #[test]
-#[ignore = "fault found by the soak: exact mode, min_gap 0: Utak passes vertices, into objects and off the TABLE"]
 fn exact_min_gap_0_never_enters_an_object() {
     let room = WorldSpec::room(20, 20, P2::new(10.5, 10.5));
     let mut t = Tabletop::new(&room, Config { mode: Mode::Exact, min_gap: 0.0, ..Config::default() }).unwrap();
@@ -530,12 +490,13 @@ fn exact_min_gap_0_never_enters_an_object() {
     assert!(!(p.x > 10.0 && p.x < 14.0 && p.y > 10.0 && p.y < 14.0), "Utak at {p:?} is inside the square");
 }
 
-/// The focus mode lets Utak into an object: a slide that ends exactly on a vertex finds no
-/// contact (OK, full distance), and from there he slides into the object. (The soak also finds
+/// The focus mode let Utak into an object: a slide that ends exactly on a vertex found no
+/// contact (OK, full distance), and from there he slid into the object. (The soak also found
 /// him entering an object within his own finest focus cell when `epsilon` is below the cell,
-/// 1/128 by default, and with `focus_levels = 0` within his own square.)
+/// 1/128 by default, and with `focus_levels = 0` within his own square. Fixed: a level's
+/// contact counts a cell touched at the previous level's contact, and Utak's own last-level
+/// cell, when occupied, by the Cartesian point contact.)
 #[test]
-#[ignore = "fault found by the soak: focus mode, Utak enters an object from its corner"]
 fn focus_never_enters_an_object() {
     let mut w = WorldSpec::room(20, 20, P2::new(4.5, 4.5));
     w.objects.push(ObjectSpec {
@@ -553,10 +514,10 @@ fn focus_never_enters_an_object() {
     assert!(!(p.x > 6.0 && p.x < 14.0 && p.y > 4.0 && p.y < 6.0), "Utak at {p:?} is inside the brick");
 }
 
-/// `Config::focus_levels` is not bounded by `Tabletop::new` (the Python binding refuses more
-/// than 30), and with 64 levels or more a slide panics in the digitisation of the focus cells.
+/// `Config::focus_levels` was not bounded by `Tabletop::new` (the Python binding refused more
+/// than 30), and with 62 levels or more a slide panicked in the digitisation of the focus
+/// cells. (Found by fuzzing; fixed: `Tabletop::new` refuses more than `MAX_FOCUS_LEVELS`.)
 #[test]
-#[ignore = "fault found by fuzzing: focus_levels is unbounded in Tabletop::new; 64 levels panic"]
 fn focus_levels_are_bounded() {
     let w = WorldSpec::room(20, 20, P2::new(3.5, 3.5));
     for levels in [64, 1100] {
@@ -570,20 +531,20 @@ fn focus_levels_are_bounded() {
 /// A ring with coordinates whose products overflow (1e300 * 1e9) makes the exact orientation
 /// test meet NaN: `Tabletop::new` panics in `simple.rs` (`partial_cmp(..).unwrap()`), before
 /// the check that the vertices lie on the TABLE would have refused them. From Python,
-/// `World.from_dict` raises pyo3's PanicException (a BaseException).
+/// `World.from_dict` raised pyo3's PanicException (a BaseException). (Found by fuzzing;
+/// fixed by the rewrite of the simple-polygon check.)
 #[test]
-#[ignore = "fault found by fuzzing: huge finite coordinates panic in the polygon check"]
 fn huge_coordinates_are_refused() {
     let mut w = WorldSpec::room(2, 1, P2::new(0.0, 0.0));
     w.verge = vec![P2::new(0.0, 1e300), P2::new(1e9, 0.0), P2::new(0.0, 0.0)];
     assert!(std::panic::catch_unwind(|| Tabletop::new(&w, Config::default()).is_err()).unwrap_or(false));
 }
 
-/// After a turn by a huge angle (1e17 radians: the object's angle is kept unreduced, where
-/// one ulp is 16 radians) a small turn rotates the held object by another angle than the one
-/// answered and checked for contacts, so it can end outside the verge or in another object.
+/// After a turn by a huge angle (1e17 radians: the object's angle was kept unreduced, where
+/// one ulp is 16 radians) a small turn rotated the held object by another angle than the one
+/// answered and checked for contacts, so it could end outside the verge or in another object.
+/// (Found by fuzzing; fixed: object angles and the heading are kept reduced.)
 #[test]
-#[ignore = "fault found by fuzzing: turns after a huge turn rotate by the wrong angle"]
 fn turn_after_a_huge_turn_is_exact() {
     let mut t = Tabletop::new(&scenes::cluttered(32, 1, 0), Config::default()).unwrap();
     assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok);
@@ -597,10 +558,10 @@ fn turn_after_a_huge_turn_is_exact() {
     assert!(err < 1e-9, "turned {} but the object moved {err} away from that rotation", r.achieved);
 }
 
-/// An `epsilon` below the geometric tolerance (1e-9) is accepted, and Utak then halts on the
-/// boundary of an occupied square (a position no world file may give him).
+/// An `epsilon` below the geometric tolerance (1e-9) was accepted, and Utak then halted on the
+/// boundary of an occupied square (a position no world file may give him). (Found by fuzzing;
+/// fixed: a halt within `TOL` of an occupied square backs off further, for any `epsilon`.)
 #[test]
-#[ignore = "fault found by fuzzing: epsilon below 1e-9 lets Utak halt on an occupied square"]
 fn tiny_epsilon_keeps_utak_off_occupied_squares() {
     let w = WorldSpec::room(20, 20, P2::new(10.5, 10.5));
     match Tabletop::new(&w, Config { epsilon: 1e-12, ..Config::default() }) {
@@ -610,4 +571,203 @@ fn tiny_epsilon_keeps_utak_off_occupied_squares() {
             assert!(t.check_invariants().is_ok(), "{:?}: {:?}", t.utak(), t.check_invariants());
         }
     }
+}
+
+// ---------------------------------------------------------------------------------------
+// regressions beside the fixes above
+// ---------------------------------------------------------------------------------------
+
+/// The thesis1979 turn as it was: every 10 degrees over the whole angle, then bisection of
+/// the obstructed step to 2 degrees (the reference the reduced turn must agree with).
+fn thesis1979_reference(t: &Tabletop, phi: f64) -> (f64, Response) {
+    let k = t.holding().unwrap();
+    let pivot = t.utak();
+    let (w, h) = (t.width(), t.height());
+    let collides = |a: f64| {
+        let poly = t.bodies()[k].turned_polygon(pivot, a.copysign(phi));
+        let mut hit = false;
+        utak_tabletop::digital::digitize(&[&poly[..]], w, h, |i, j| {
+            hit |= t.occupied(i as i64, j as i64) && t.object_at(i as i64, j as i64) != Some(k);
+        });
+        hit || poly.iter().any(|p| p.x < 0.0 || p.y < 0.0 || p.x > w as f64 || p.y > h as f64)
+    };
+    let (step, tol) = (10f64.to_radians(), 2f64.to_radians());
+    let mut good = 0.0;
+    while good < phi.abs() {
+        let next = (good + step).min(phi.abs());
+        if collides(next) {
+            let mut bad = next;
+            while bad - good > tol {
+                let mid = 0.5 * (good + bad);
+                if collides(mid) {
+                    bad = mid;
+                } else {
+                    good = mid;
+                }
+            }
+            return (good.copysign(phi), Response::Hit);
+        }
+        good = next;
+    }
+    (phi, Response::Ok)
+}
+
+/// A stick held at one end and a post the 10 degree steps jump over (figure III.11): Utak at
+/// (15.5, 15.5), the stick north of him, the post's square (16, 25) about 5 degrees clockwise
+/// of it, free of the stick at 0 and at 10 degrees.
+fn stick_and_post() -> Tabletop {
+    let mut w = WorldSpec::room(32, 32, P2::new(15.5, 15.5));
+    let rect = |x0: f64, y0: f64, x1: f64, y1: f64| vec![P2::new(x0, y0), P2::new(x1, y0), P2::new(x1, y1), P2::new(x0, y1)];
+    w.objects.push(ObjectSpec { name: "stick".into(), colour: 'S', movable: true, polygon: rect(15.4, 16.2, 15.6, 26.0) });
+    w.objects.push(ObjectSpec { name: "post".into(), colour: 'P', movable: false, polygon: rect(16.3, 25.3, 16.7, 25.7) });
+    let mut t = Tabletop::new(&w, Config { mode: Mode::Thesis1979, ..Config::default() }).unwrap();
+    assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok);
+    t
+}
+
+/// A thesis1979 turn of several revolutions answers what stepping through the whole angle
+/// answers, and puts the object where that leaves it: in cluttered rooms (hits within the
+/// first revolution) and past a post the steps jump over (a hit in the last step only).
+#[test]
+fn thesis1979_turns_of_many_revolutions_agree_with_stepping() {
+    let tau = std::f64::consts::TAU;
+    let five = 5f64.to_radians();
+    let mut cases: Vec<Tabletop> = vec![stick_and_post()];
+    for seed in 0..24u64 {
+        let mut t = Tabletop::new(&scenes::cluttered(22 + seed as usize % 7, 40, seed), Config { mode: Mode::Thesis1979, ..Config::default() }).unwrap();
+        assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok);
+        let _ = t.pushto(1.0 + (seed % 5) as f64, seed as f64 * 0.7);
+        cases.push(t);
+    }
+    let mut late_hits = 0;
+    for (n, t) in cases.iter().enumerate() {
+        for phi in [0.5, 7.0, -7.0, 13.3, tau + 1e-9, 3.0 * tau + five, -(2.0 * tau + five), 30.0, -45.5, 4.0 * tau + 0.8 * five] {
+            let (want, resp) = thesis1979_reference(t, phi);
+            let mut u = t.clone();
+            let k = u.holding().unwrap();
+            let pivot = u.utak();
+            let r = u.turn(phi).unwrap();
+            assert_eq!(r.response, resp, "case {n}, turn({phi}): {r:?}, stepping {want}");
+            assert!((r.achieved - want).abs() < 1e-9, "case {n}, turn({phi}): achieved {} stepping {want}", r.achieved);
+            let poly = t.bodies()[k].turned_polygon(pivot, want);
+            let err = u.bodies()[k].current().iter().zip(&poly).map(|(a, b)| (*a - *b).norm()).fold(0.0, f64::max);
+            assert!(err < 1e-9, "case {n}, turn({phi}): the object is {err} from where stepping leaves it");
+            u.check_invariants().unwrap();
+            late_hits += usize::from(r.response == Response::Hit && r.achieved.abs() > tau);
+        }
+    }
+    assert!(late_hits >= 2, "no turn hit in its last step after whole revolutions ({late_hits})");
+    // The same with a turn of 1e6 revolutions: the post is met in the last step.
+    let mut t = stick_and_post();
+    let phi = 1e6 * tau + five;
+    let r = t.turn(phi).unwrap();
+    assert_eq!(r.response, Response::Hit, "{r:?}");
+    assert!(r.achieved < phi && r.achieved > phi - five - 1e-6, "{r:?}");
+    t.check_invariants().unwrap();
+}
+
+/// However far and often the held object turns, its angle and Utak's heading stay within a
+/// revolution, agree with each other, and the shape is the base moved rigidly (no drift).
+#[test]
+fn huge_turns_keep_angles_reduced_and_precise() {
+    let tau = std::f64::consts::TAU;
+    let mut w = WorldSpec::room(30, 30, P2::new(15.5, 15.5));
+    w.objects.push(ObjectSpec {
+        name: "L".into(),
+        colour: 'L',
+        movable: true,
+        polygon: vec![P2::new(16.0, 15.0), P2::new(18.5, 15.0), P2::new(18.5, 15.7), P2::new(16.7, 15.7), P2::new(16.7, 17.0), P2::new(16.0, 17.0)],
+    });
+    for mode in [Mode::Digital, Mode::Thesis1979, Mode::Exact] {
+        let mut t = Tabletop::new(&w, Config { mode, ..Config::default() }).unwrap();
+        assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok);
+        let base: Vec<P2> = t.bodies()[0].current().to_vec();
+        let pivot = t.utak();
+        let mut total = 0.0f64; // the rotation so far, reduced
+        for (n, phi) in [1e17, 0.3, -1e300, 12345.678, -2.5, 7.0, f64::MAX, 1e-3, -1e17, 3.0].into_iter().cycle().take(60).enumerate() {
+            let r = t.turn(phi).unwrap();
+            assert_eq!(r.response, Response::Ok, "{mode:?} turn({phi})");
+            total = utak_tabletop::geom::reduce_angle(total + utak_tabletop::geom::reduce_angle(r.achieved));
+            let b = &t.bodies()[0];
+            assert!(b.theta().abs() <= tau && (0.0..=tau).contains(&t.heading()), "{mode:?} #{n}: theta {} heading {}", b.theta(), t.heading());
+            let gap = |a: f64, b: f64| {
+                let d = (a - b).rem_euclid(tau);
+                d.min(tau - d)
+            };
+            assert!(gap(b.theta(), total) < 1e-9 && gap(t.heading(), total) < 1e-9, "{mode:?} #{n}: theta {} heading {} turned {total}", b.theta(), t.heading());
+            let want: Vec<P2> = base.iter().map(|&v| pivot + (v - pivot).rotated_cw(total)).collect();
+            let err = b.current().iter().zip(&want).map(|(a, b)| (*a - *b).norm()).fold(0.0, f64::max);
+            assert!(err < 1e-9, "{mode:?} #{n}: the L is {err} from its base turned by {total}");
+            t.check_invariants().unwrap();
+        }
+    }
+}
+
+/// A halt that the exact closed squares allow but that leaves Utak within `TOL` of an occupied
+/// square (grazing incidence: the back-off `epsilon` along the motion is a hair across the
+/// square's side; a full slide ending a hair short of a square) backs off further: the
+/// invariants hold, in both digital modes, for slides and for pushes.
+#[test]
+fn grazing_halts_stay_off_occupied_squares() {
+    let rect = |x0: f64, y0: f64, x1: f64, y1: f64| vec![P2::new(x0, y0), P2::new(x1, y0), P2::new(x1, y1), P2::new(x0, y1)];
+    for mode in [Mode::Digital, Mode::Thesis1979] {
+        for eps in [0.01, 0.1, 1e-12, 5e-324] {
+            let cfg = Config { mode, epsilon: eps, ..Config::default() };
+            // Utak 1e-8 above row 6, a square at (10, 5): east with a drop of 1e-8 over 8 units.
+            let mut w = WorldSpec::room(20, 20, P2::new(2.5, 6.0 + 1e-8));
+            w.objects.push(ObjectSpec { name: "sq".into(), colour: 'A', movable: false, polygon: rect(10.0, 5.0, 11.0, 6.0) });
+            let mut t = Tabletop::new(&w, cfg.clone()).unwrap();
+            let r = t.slide(20.0, std::f64::consts::FRAC_PI_2 + (1e-8f64 / 8.0).atan()).unwrap();
+            assert_eq!(r.response, Response::Hit, "{mode:?} {eps}: {r:?}");
+            t.check_invariants().unwrap_or_else(|e| panic!("{mode:?} {eps}: {e}"));
+            // A full slide a hair short of the verge at y = 19.
+            let mut t = Tabletop::new(&WorldSpec::room(20, 20, P2::new(10.5, 10.5)), cfg.clone()).unwrap();
+            let r = t.slide(8.5 - 1e-12, 0.0).unwrap();
+            assert!(r.achieved <= 8.5 - 1e-12, "{r:?}");
+            t.check_invariants().unwrap_or_else(|e| panic!("{mode:?} {eps}: {e}"));
+            // Pushing a box east along the row, Utak grazing the square at (14, 5) below.
+            let mut w = WorldSpec::room(20, 20, P2::new(2.5, 6.0 + 1e-8));
+            w.objects.push(ObjectSpec { name: "box".into(), colour: 'C', movable: true, polygon: rect(3.0, 6.0, 4.0, 7.0) });
+            w.objects.push(ObjectSpec { name: "sq".into(), colour: 'A', movable: false, polygon: rect(14.0, 4.0, 15.0, 5.0) });
+            w.objects.push(ObjectSpec { name: "sq2".into(), colour: 'D', movable: false, polygon: rect(10.0, 5.0, 11.0, 6.0) });
+            let mut t = Tabletop::new(&w, cfg.clone()).unwrap();
+            assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok);
+            let r = t.pushto(20.0, std::f64::consts::FRAC_PI_2 + (1e-8f64 / 8.0).atan()).unwrap();
+            assert_eq!(r.response, Response::Hit, "{mode:?} {eps}: {r:?}");
+            t.check_invariants().unwrap_or_else(|e| panic!("{mode:?} {eps}: {e}"));
+        }
+    }
+    // Ordinary halts are the SPEC's number: epsilon before the contact.
+    let mut t = Tabletop::new(&WorldSpec::room(20, 20, P2::new(10.5, 10.5)), Config::default()).unwrap();
+    assert_eq!(t.slide(100.0, 0.0).unwrap().achieved, 19.0 - 10.5 - 0.01);
+}
+
+/// `focus_levels` up to `MAX_FOCUS_LEVELS` works; more is a refusal naming the option.
+#[test]
+fn focus_levels_up_to_the_maximum() {
+    use utak_tabletop::tabletop::MAX_FOCUS_LEVELS;
+    let w = WorldSpec::room(20, 20, P2::new(3.5, 3.5));
+    let mut t = Tabletop::new(&w, Config { mode: Mode::Focus, focus_levels: MAX_FOCUS_LEVELS, ..Config::default() }).unwrap();
+    assert_eq!(t.slide(30.0, 1.0).unwrap().response, Response::Hit);
+    t.check_invariants().unwrap();
+    for levels in [MAX_FOCUS_LEVELS + 1, 64, u32::MAX] {
+        let e = Tabletop::new(&w, Config { mode: Mode::Focus, focus_levels: levels, ..Config::default() }).unwrap_err();
+        assert_eq!((e.object.as_deref(), e.field.as_str()), (None, "focus_levels"), "{e}");
+        assert!(e.message.contains("at most 30"), "{e}");
+    }
+}
+
+/// Every size `scenes::cluttered` takes (from 10) gives a valid world with the L ready to
+/// grasp; smaller ones are refused by a panic that says so.
+#[test]
+fn cluttered_every_size_is_a_valid_world() {
+    for size in 10..=80 {
+        for (count, seed) in [(0, 0), (5, 1), (40, size as u64)] {
+            let w = scenes::cluttered(size, count, seed);
+            let mut t = Tabletop::new(&w, Config::default()).unwrap_or_else(|e| panic!("size {size}, {count} objects, seed {seed}: {e}"));
+            assert_eq!(t.hold(Grasp::Any).unwrap().response, Response::Ok, "size {size}");
+            t.check_invariants().unwrap();
+        }
+    }
+    assert!(std::panic::catch_unwind(|| scenes::cluttered(9, 1, 0)).is_err());
 }

@@ -236,7 +236,7 @@ fn run(seed: u64, mode: Mode, n: usize, check: bool) -> (u64, [usize; 3]) {
             assert_eq!(r.achieved, 0.0, "{what}: a refused action achieves nothing");
         }
         assert!(r.achieved.abs() <= r.intended.abs(), "{what}: {a:?} achieved more than intended: {r:?}");
-        assert_utak_outside_shapes(&t, mode, &what, mode != Mode::Focus);
+        assert_utak_outside_shapes(&t, mode, &what, true);
         assert!(r.achieved == 0.0 || r.achieved.signum() == r.intended.signum(), "{what}: sign of {r:?}");
         if mode.is_cartesian() {
             if step % 10 == 0 {

@@ -4,3 +4,4 @@ mod digital_oracle;
 mod invariants;
 mod senses;
 mod thesis_cases;
+mod vertex_contacts;

@@ -15,9 +15,8 @@ random, for a longer hunt):
 3. transcripts: a transcript made by a session replays identically
    (:func:`utak.repl.replay`); a mutated one replays or raises a named error of the package.
 
-Faults found are pinned by the tests at the end (one minimal reproducer each), marked
-``xfail(strict=False)`` while not yet fixed; the fuzz targets above keep clear of exactly the
-inputs of those still open, so they stay green while still covering everything else.
+Every fault found is pinned by a test at the end (one minimal reproducer each); all are fixed,
+so the targets above draw from every input (a new fault would be pinned there the same way).
 """
 
 from __future__ import annotations
@@ -483,7 +482,7 @@ def test_transcript_of_a_world_file_replays_identically(name: str, task: str | N
 
 
 # --------------------------------------------------------------------------------------
-# faults found by fuzzing and not yet fixed: one minimal reproducer each
+# faults found by fuzzing, fixed: one minimal reproducer each
 # --------------------------------------------------------------------------------------
 
 

@@ -7,9 +7,8 @@
 //! `UTAK_DEEP=n` (n times as many cases, fresh seeds each run; `PROPTEST_CASES` is not read).
 //! Failures are not persisted (no regression files).
 //!
-//! Faults found here and not yet fixed are the `#[ignore]`d tests at the end, one minimal
-//! reproducer each (run them with `cargo test --test fuzz_world -- --ignored`); the properties
-//! above keep clear of exactly those inputs.
+//! Every fault found here became a regression test at the end, one minimal reproducer each;
+//! all are fixed and run with the rest (a new fault found is pinned there the same way).
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config as PtConfig, RngSeed};
@@ -413,7 +412,7 @@ proptest! {
 }
 
 // ---------------------------------------------------------------------------------------
-// faults found by fuzzing: minimal reproducers (`#[ignore]`d while not yet fixed)
+// faults found by fuzzing, fixed: minimal reproducers as regression tests
 // ---------------------------------------------------------------------------------------
 
 /// `thesis1979` turns stepped 10 degrees at a time over the whole angle: `turn(1e5)` took
